@@ -23,8 +23,15 @@ def balancing_scaling(A) -> np.ndarray:
 
 
 def unscale_gain(K_scaled, t) -> np.ndarray:
-    """State-feedback gain of the original plant from that of the plant scaled by `t`: K = K_s diag(1/t)."""
-    return np.asarray(K_scaled, dtype=float) / np.asarray(t, dtype=float)[None, :]
+    """State-feedback gain of the original plant from that of the plant in coordinates x = T x_s: K = K_s T^-1.
+
+    `t` is the vector of a diagonal scaling (:meth:`GeneralizedPlant.scale_states`, T = diag(t)) or the matrix T
+    of :meth:`GeneralizedPlant.transform_states`. (An output-feedback gain u = K y needs no conversion.)
+    """
+    K_scaled, t = np.asarray(K_scaled, dtype=float), np.asarray(t, dtype=float)
+    if t.ndim == 1:
+        return K_scaled / t[None, :]
+    return np.linalg.solve(t.T, K_scaled.T).T
 
 
 def _matrix(value, name: str) -> np.ndarray:
@@ -168,9 +175,28 @@ class GeneralizedPlant:
         t = np.asarray(t, dtype=float).ravel()
         if t.shape != (self.n_states,) or not np.all(np.isfinite(t)) or np.any(t <= 0):
             raise ValueError(f"state scaling must be {self.n_states} positive finite numbers, got shape {t.shape}")
+        return self._in_coordinates(np.diag(t), np.diag(1.0 / t))
+
+    def transform_states(self, T) -> "GeneralizedPlant":
+        """The plant in the coordinates x = T x_s for any invertible T (a similarity; every norm is unchanged).
+
+        Used to condition the LMIs (:func:`aselib.norm_lmi_checks.riccati_coordinates`). The state names are kept
+        only when T is diagonal (otherwise the new states mix the old ones and are named 'x_s[i]'). A state-feedback
+        gain converts back with :func:`unscale_gain`; an output-feedback gain is the same for both plants.
+        """
+        T = _matrix(T, "T")
+        if T.shape != (self.n_states, self.n_states):
+            raise ValueError(f"state transformation must be {self.n_states}x{self.n_states}, got {T.shape}")
+        if np.linalg.cond(T) > 1e12:
+            raise ValueError(f"state transformation is singular or nearly so (condition {np.linalg.cond(T):.3g})")
+        return self._in_coordinates(T, np.linalg.inv(T))
+
+    def _in_coordinates(self, T, T_inv) -> "GeneralizedPlant":
         kw = {f: getattr(self, f) for f in self.__dataclass_fields__}
-        kw.update(A=self.A * t[None, :] / t[:, None], B_w=self.B_w / t[:, None], B_u=self.B_u / t[:, None],
-                  C_z={c: C * t[None, :] for c, C in self.C_z.items()}, C_y=self.C_y * t[None, :])
+        kw.update(A=T_inv @ self.A @ T, B_w=T_inv @ self.B_w, B_u=T_inv @ self.B_u,
+                  C_z={c: C @ T for c, C in self.C_z.items()}, C_y=self.C_y @ T)
+        if self.x_names is not None and np.count_nonzero(T - np.diag(np.diag(T))):
+            kw["x_names"] = tuple(f"x_s[{i}]" for i in range(self.n_states))
         return GeneralizedPlant(**kw)
 
     def closed_loop(self, K, ch: str, feedback: str = "state") -> control.StateSpace:

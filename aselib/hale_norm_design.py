@@ -7,10 +7,11 @@ slide 52), :mod:`aselib.speed_lft` (the speed fit and LFT of slide 58) and :mod:
   ``data/04_mixed_norm_lmi_design.yaml`` (all assumptions: the talk prints none);
 * :func:`hale_design_plant`: the weighted plant, w = [ref_altitude, ref_airspeed, w_gust], u = [elevator, aileron],
   channels "tracking" (W_e e, W_u u) and "stress" (W_s sigma_root, W_u u), state names kept;
-* :func:`fit_speed_family`: the plant at several speeds, one state scaling, the quadratic fit of (A, B_u, B_w) in
-  dV = (V - V0)/(0.2 V0) and its LFT (slide 58);
-* :func:`map_gain`, :func:`closed_loop_poles`, :func:`closed_loop_system`: a state-feedback gain designed on the
-  reduced model applied to another model (more modes, lag and delay states) by state name;
+* :func:`fit_speed_family`: the plant at several speeds in one set of LMI coordinates (balancing, then optionally
+  the Riccati coordinates), the quadratic fit of (A, B_u, B_w) in dV = (V - V0)/(0.2 V0) and its LFT (slide 58);
+* :func:`map_gain`, :func:`target_state_gain`, :func:`closed_loop_poles`, :func:`closed_loop_system`: a gain
+  designed on the reduced model applied to another model (more modes, lag and delay states), by state name (state
+  feedback) or through that model's own sensors (output feedback);
 * :func:`spanwise_stress_modal`: bending stress along the right wing per unit modal coordinate, for the
   "maximum stress vs span position" panels of slides 60, 62, 64.
 """
@@ -26,7 +27,7 @@ import numpy as np
 
 from . import speed_lft, two_dof
 from .datafile import load_parameters
-from .generalized_plant import GeneralizedPlant, balancing_scaling
+from .generalized_plant import GeneralizedPlant, balancing_scaling, unscale_gain
 
 DESIGN_FILE = Path(__file__).resolve().parent.parent / "data" / "04_mixed_norm_lmi_design.yaml"
 TRACKED = ("altitude", "airspeed")
@@ -51,6 +52,7 @@ class HaleDesignWeights:
     gust_intensity: float           # m/s
     rho_tracking: float
     rho_stress: float
+    rho_uncertainty: float          # on gamma of the LFT channel (slide 54); tried, not in the final design
     airspeed_error_scale: float     # m/s: the airspeed error's scale in W_e (same dynamics)
     reference_scale: float          # m: altitude reference intensity in W_ref
     airspeed_reference_scale: float  # m/s: airspeed reference intensity in W_ref
@@ -107,17 +109,26 @@ def hale_design_plant(model, weights: HaleDesignWeights, *, tracked: Sequence[st
 
 @dataclass
 class SpeedFamily:
-    """Design plants at the fit speeds (scaled by `scaling`), the quadratic fits and the LFT of slide 58."""
+    """Design plants at the fit speeds in the LMI coordinates x = T x_s (T = `coordinates`), the quadratic fits and
+    the LFT of slide 58."""
 
     speeds: np.ndarray
     V0: float
     scale: float
-    scaling: np.ndarray
-    plants: list                    # scaled GeneralizedPlants at `speeds`
+    coordinates: np.ndarray         # T, x = T x_s: a diagonal balancing, times the Riccati coordinates if asked
+    plants: list                    # GeneralizedPlants at `speeds`, in the coordinates x_s
     fit_A: speed_lft.QuadraticFit
     fit_B_u: speed_lft.QuadraticFit
     fit_B_w: speed_lft.QuadraticFit
     lft: speed_lft.SpeedLft
+
+    def to_coordinates(self, plant: GeneralizedPlant) -> GeneralizedPlant:
+        """A design plant (of the same structure, physical states) in this family's coordinates."""
+        return plant.transform_states(self.coordinates)
+
+    def physical_gain(self, K) -> np.ndarray:
+        """A state-feedback gain of the family's plants as a gain on the physical states (K T^-1)."""
+        return unscale_gain(K, self.coordinates)
 
     @property
     def nominal(self) -> GeneralizedPlant:
@@ -131,31 +142,53 @@ class SpeedFamily:
         A, B, Bw = self.lft.reconstruct(float(speed_lft.normalized_speed(V, self.V0, self.scale)))
         return self.plants[0].with_A(A, B, Bw)
 
+    def with_uncertainty_channel(self, plant: GeneralizedPlant, name: str = "delta") -> GeneralizedPlant:
+        """`plant` (the nominal or a fitted vertex) with the LFT channel u_delta -> y_delta of slide 54 appended;
+        for a vertex other than the nominal the channel keeps the nominal's matrices, so an LMI on it belongs at
+        the nominal vertex only (``ChannelSpec(..., vertices=(k,))``)."""
+        with_channel = speed_lft.add_uncertainty_channel(self.nominal, self.lft, name)
+        r = self.lft.B_delta.shape[1]
+        return with_channel.with_A(plant.A, plant.B_u, np.hstack([with_channel.B_w[:, :r], plant.B_w]))
+
     def triangle_plants(self) -> list:
         """The plant at the covering triangle's vertices (dV, dV^2) = (-1, 1), (1, 1), (0, -1)."""
         return speed_lft.polytope_plants(self.nominal, self.fit_A.terms, self.fit_B_u.terms, self.fit_B_w.terms)
 
     def relative_misfit(self, plant: GeneralizedPlant, V: float) -> float:
-        """max |[A B_u B_w]_fit(V) - [A B_u B_w]_plant| / max |[A B_u B_w]_plant| for a (scaled) plant at V."""
+        """max |[A B_u B_w]_fit(V) - [A B_u B_w]_plant| / max |[A B_u B_w]_plant| for a plant at V in the family's
+        coordinates (see :meth:`to_coordinates`)."""
         real = np.hstack([plant.A, plant.B_u, plant.B_w])
         fit = np.hstack([self.fit_A(V), self.fit_B_u(V), self.fit_B_w(V)])
         return float(np.abs(fit - real).max() / np.abs(real).max())
 
 
 def fit_speed_family(build: Callable[[float], GeneralizedPlant], speeds: Sequence[float], V0: float,
-                     scale: float = 0.2, scaling=None, lft_rtol: float = 1e-9) -> SpeedFamily:
-    """Build the design plant at each speed (`build(V)`), scale the states alike (balancing of the plant nearest
-    V0 unless `scaling` is given), fit A, B_u, B_w quadratically in dV and factor the fit into the LFT."""
+                     scale: float = 0.2, scaling=None, riccati_channel: str | None = None,
+                     lft_rtol: float = 1e-9) -> SpeedFamily:
+    """Build the design plant at each speed (`build(V)`), put them all in one set of coordinates, fit A, B_u, B_w
+    quadratically in dV and factor the fit into the LFT.
+
+    Coordinates: a diagonal balancing of the plant nearest V0 (unless `scaling` is given) and then, if
+    `riccati_channel` names a channel, the Riccati coordinates of that plant and channel
+    (:func:`aselib.norm_lmi_checks.riccati_coordinates`: the H2 optimum's Gramian becomes ~ I, which conditions
+    the LMIs).
+    """
+    from .norm_lmi_checks import riccati_coordinates
+
     speeds = np.asarray(speeds, dtype=float)
     raw = [build(float(V)) for V in speeds]
+    near = int(np.argmin(np.abs(speeds - V0)))
     if scaling is None:
-        scaling = balancing_scaling(raw[int(np.argmin(np.abs(speeds - V0)))].A)
-    plants = [P.scale_states(scaling) for P in raw]
+        scaling = balancing_scaling(raw[near].A)
+    T = np.diag(np.asarray(scaling, dtype=float))
+    if riccati_channel is not None:
+        T = T @ riccati_coordinates(raw[near].scale_states(scaling), riccati_channel)
+    plants = [P.transform_states(T) for P in raw]
     fA = speed_lft.fit_quadratic(speeds, [P.A for P in plants], V0, scale)
     fB = speed_lft.fit_quadratic(speeds, [P.B_u for P in plants], V0, scale)
     fW = speed_lft.fit_quadratic(speeds, [P.B_w for P in plants], V0, scale)
     lft = speed_lft.speed_lft(fA.terms, fB.terms, fW.terms, rtol=lft_rtol)
-    return SpeedFamily(speeds, float(V0), float(scale), np.asarray(scaling, float), plants, fA, fB, fW, lft)
+    return SpeedFamily(speeds, float(V0), float(scale), T, plants, fA, fB, fW, lft)
 
 
 # -- gains across models ----------------------------------------------------------------------------------------
@@ -175,9 +208,26 @@ def map_gain(K, from_names: Sequence[str], to_names: Sequence[str]) -> np.ndarra
     return out
 
 
-def closed_loop_poles(K, design: GeneralizedPlant, target: GeneralizedPlant) -> np.ndarray:
-    """Closed-loop poles of `target` (a design plant of another model, unscaled) under u = K x of `design`."""
-    Kt = map_gain(K, design.x_names, target.x_names)
+def target_state_gain(K, design: GeneralizedPlant, target: GeneralizedPlant, feedback: str = "state") -> np.ndarray:
+    """The gain of `design` (physical states) as a state gain of `target` (a design plant of another model).
+
+    feedback="state": u = K x, re-indexed by state name (:func:`map_gain`). feedback="output": u = K y with the
+    target's own measurements (same names as the design's, no feedthrough from w), i.e. K C_y of the target.
+    """
+    if feedback == "state":
+        return map_gain(K, design.x_names, target.x_names)
+    if feedback != "output":
+        raise ValueError(f"feedback must be 'state' or 'output', got {feedback!r}")
+    if tuple(target.y_names or ()) != tuple(design.y_names or ()):
+        raise ValueError(f"the target measures {target.y_names}, the design {design.y_names}")
+    if np.any(target.D_yw != 0):
+        raise ValueError("the target's measurements have a feedthrough from w; u = K y is then not u = K' x")
+    return np.atleast_2d(np.asarray(K, dtype=float)) @ target.C_y
+
+
+def closed_loop_poles(K, design: GeneralizedPlant, target: GeneralizedPlant, feedback: str = "state") -> np.ndarray:
+    """Closed-loop poles of `target` (a design plant of another model, unscaled) under the gain K of `design`."""
+    Kt = target_state_gain(K, design, target, feedback)
     return np.linalg.eigvals(target.A + target.B_u @ Kt)
 
 
@@ -200,13 +250,15 @@ class ClosedLoop:
         return {name: y[i] for i, name in enumerate(self.output_names)} | {"t": t}
 
 
-def closed_loop_system(model, K, design: GeneralizedPlant, weights: HaleDesignWeights) -> ClosedLoop:
-    """u = K x (K from the unscaled `design` plant) closed around `model` (any HaleModel with the designed states).
+def closed_loop_system(model, K, design: GeneralizedPlant, weights: HaleDesignWeights,
+                       feedback: str = "state") -> ClosedLoop:
+    """u = K x or u = K y (`feedback`; K from the unscaled `design` plant) closed around `model` (any HaleModel
+    with the designed states, or the designed measurements).
 
     The weights' states (reference filter, error weights) are the controller's states; the gust enters in m/s.
     """
     P = hale_design_plant(model, weights)
-    Kf = map_gain(K, design.x_names, P.x_names)
+    Kf = target_state_gain(K, design, P, feedback)
     names = model.state_names
     E = np.zeros((len(names), P.n_states))
     for i, n in enumerate(names):

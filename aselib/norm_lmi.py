@@ -172,12 +172,17 @@ def norm_lmi(sys, norm: str, *, margin: float = 1e-9, solver: str = DEFAULT_SOLV
 @dataclass(frozen=True)
 class ChannelSpec:
     """One term of the mixed objective: `weight` rho_i >= 0 on t_i (gamma for "hinf", alpha = bound^2 for "h2",
-    "hg"; slide 57) and an optional hard `bound` on the norm itself (||T_i|| <= bound)."""
+    "hg"; slide 57) and an optional hard `bound` on the norm itself (||T_i|| <= bound).
+
+    `vertices`: indices of the plants (polytope vertices) at which this term's LMIs are imposed, all of them by
+    default; e.g. the uncertainty channel of slide 54, which is defined about the nominal plant only.
+    """
 
     channel: str
     norm: str
     weight: float = 1.0
     bound: float | None = None
+    vertices: tuple[int, ...] | None = None
 
     def __post_init__(self):
         if self.norm not in NORMS:
@@ -188,6 +193,16 @@ class ChannelSpec:
             raise ValueError(f"channel {self.channel!r}: bound must be positive and finite, got {self.bound!r}")
         if self.weight == 0 and self.bound is None:
             raise ValueError(f"channel {self.channel!r}: weight 0 and no bound leave the channel unconstrained")
+        if self.vertices is not None:
+            v = tuple(int(i) for i in self.vertices)
+            if not v or len(set(v)) != len(v) or min(v) < 0:
+                raise ValueError(f"channel {self.channel!r}: vertices must be distinct non-negative indices, "
+                                 f"got {self.vertices!r}")
+            object.__setattr__(self, "vertices", v)
+
+    def at(self, k: int) -> bool:
+        """Whether this term's LMIs are imposed at vertex k."""
+        return self.vertices is None or k in self.vertices
 
     @property
     def label(self) -> str:
@@ -251,7 +266,7 @@ def _as_plants(plant) -> list[GeneralizedPlant]:
     return plants
 
 
-def _check_specs(specs, plant: GeneralizedPlant) -> list[ChannelSpec]:
+def _check_specs(specs, plant: GeneralizedPlant, n_vertices: int = 1) -> list[ChannelSpec]:
     specs = list(specs)
     if not specs or not all(isinstance(s, ChannelSpec) for s in specs):
         raise TypeError("specs must be a non-empty list of ChannelSpec")
@@ -259,6 +274,8 @@ def _check_specs(specs, plant: GeneralizedPlant) -> list[ChannelSpec]:
     for s in specs:
         if s.channel not in plant.C_z:
             raise ValueError(f"spec names channel {s.channel!r}; the plant has {list(plant.C_z)}")
+        if s.vertices is not None and max(s.vertices) >= n_vertices:
+            raise ValueError(f"{s.label}: vertex index {max(s.vertices)} but only {n_vertices} plant(s) given")
         if (s.channel, s.norm) in seen:
             raise ValueError(f"channel {s.channel!r} has two {s.norm} specs")
         seen.add((s.channel, s.norm))
@@ -298,7 +315,9 @@ class _Design:
             objective = objective + s.weight * t
             if s.bound is not None and (s.channel, s.norm) not in drop_bounds:
                 cons.append(t <= (s.bound if s.norm == "hinf" else s.bound**2))
-            for P in plants:
+            for k, P in enumerate(plants):
+                if not s.at(k):
+                    continue
                 B, C, D, Du = P.channel(s.channel)
                 AX = P.A @ X + P.B_u @ W
                 CX = C @ X + Du @ W
@@ -364,7 +383,7 @@ def synthesize(plant, specs, *, feedback: str = "state", method: str | None = No
     Infeasibility raises LmiInfeasible naming the bounded channel(s) responsible, when the bounds are the cause.
     """
     plants = _as_plants(plant)
-    specs = _check_specs(specs, plants[0])
+    specs = _check_specs(specs, plants[0], len(plants))
     if feedback not in ("state", "output"):
         raise ValueError(f"feedback must be 'state' or 'output', got {feedback!r}")
     if feedback == "state":
@@ -409,7 +428,8 @@ def synthesize(plant, specs, *, feedback: str = "state", method: str | None = No
     for s in specs:
         t = float(design.t[(s.channel, s.norm)].value)
         bound = t if s.norm == "hinf" else math.sqrt(max(t, 0.0))
-        per_vertex = tuple(achieved_norm(P.closed_loop(K, s.channel, feedback), s.norm) for P in plants)
+        per_vertex = tuple(achieved_norm(P.closed_loop(K, s.channel, feedback), s.norm)
+                           for k, P in enumerate(plants) if s.at(k))
         res = ChannelResult(s.channel, s.norm, s.weight, t, bound, max(per_vertex), per_vertex)
         if res.achieved > bound * (1 + verify_rtol) + 1e-12:
             raise LmiSolverFailure(f"{solver}: {s.label}: achieved norm {res.achieved:.6g} exceeds the LMI bound "

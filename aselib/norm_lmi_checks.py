@@ -12,6 +12,10 @@
   need D21 of full row rank, so the state-feedback measurement y = x is regularised as y = x + eps v with an extra
   disturbance v that enters nothing else: the full-order optima then approach the state-feedback optima as
   eps -> 0 (from above), an independent check of the LMI levels.
+
+The H2 Riccati optimum also conditions the LMIs (:func:`riccati_coordinates`): in coordinates where the optimal
+closed loop's controllability Gramian is the identity, the optimal X of the state-feedback H2 LMI is the
+identity too, and the interior-point solver reaches the optimum instead of stalling on a badly scaled X.
 """
 from __future__ import annotations
 
@@ -51,6 +55,29 @@ def h2_state_feedback_riccati(plant: GeneralizedPlant, channel: str) -> RiccatiO
     P = scipy.linalg.solve_continuous_are(plant.A, plant.B_u, C.T @ C, R, s=S)
     K = -np.linalg.solve(R, plant.B_u.T @ P + S.T)
     return RiccatiOptimum("h2", math.sqrt(float(np.trace(B.T @ P @ B))), K)
+
+
+def riccati_coordinates(plant: GeneralizedPlant, channel: str, regularization: float = 1e-6) -> np.ndarray:
+    """T with x = T x_s such that the H2-optimal state-feedback closed loop of `channel` has controllability
+    Gramian ~ I in the coordinates x_s, for :meth:`GeneralizedPlant.transform_states` before the LMIs.
+
+    The Gramian G solves (A + B_u K) G + G (A + B_u K)' + B_w B_w' = 0 with the LQR gain K of
+    :func:`h2_state_feedback_riccati`; it is singular along states the channel's inputs do not excite, so
+    `regularization` * lambda_max(G) I is added before the Cholesky factor T (G + reg lambda_max I = T T').
+    The optimal X of the H2 LMI is then close to I, which the LMI solvers handle well (the HALE tracking
+    design of notebook 04 reaches the Riccati optimum to 1e-6 in these coordinates; with a diagonal balancing
+    alone it stopped 65 % above it on the fitted 80 m/s plant and 9 % above it on the real one).
+    """
+    if not (math.isfinite(regularization) and regularization > 0):
+        raise ValueError(f"regularization must be positive, got {regularization!r}")
+    B = plant.channel(channel)[0]
+    K = h2_state_feedback_riccati(plant, channel).K
+    G = scipy.linalg.solve_continuous_lyapunov(plant.A + plant.B_u @ K, -B @ B.T)
+    G = 0.5 * (G + G.T)
+    top = float(np.max(np.linalg.eigvalsh(G)))
+    if not top > 0:
+        raise ValueError(f"channel {channel!r}: its inputs excite no state (zero Gramian)")
+    return np.linalg.cholesky(G + regularization * top * np.eye(plant.n_states))
 
 
 def _hinf_riccati(A, Bw, Bu, Qb, Rinv, gamma):

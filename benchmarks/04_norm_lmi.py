@@ -6,9 +6,9 @@ Test plant: a chain of 10 masses with springs and light proportional damping (20
 "robust" (H-infinity: tip position and inputs). State feedback with one Lyapunov matrix, then the static output
 feedback of slides 56-57 from the displacements and rates of the 6 lowest modes (with sparse physical sensors,
 M C_y = C_y X was infeasible on this chain: it forces the Lyapunov matrix to decouple measured and unmeasured
-states). Then the HALE designs of notebook 04 (17-state weighted plant, quasi-steady aero, 4 modes): the nominal
-H2 design and the mixed H2 + generalised-H2 design at the fitted plants of 66, 80, 96 m/s, Clarabel vs SCS in the
-same run (SCS may stop at its iteration limit or fail the closed-loop verification: reported, not hidden).
+states). Then the HALE designs of notebook 04 (17-state weighted plant, quasi-steady aero, 4 modes, in the notebook's
+Riccati coordinates): the nominal H2 design by state and by output feedback and the mixed H2 + generalised-H2
+design at the fitted plants of 66, 80, 96 m/s, Clarabel vs SCS in the same run (SCS may stop at its iteration limit or fail the closed-loop verification: reported, not hidden).
 Run: .venv/bin/python benchmarks/04_norm_lmi.py [--repeats N] [--no-hale]
 """
 from __future__ import annotations
@@ -86,7 +86,7 @@ def main():
 
 
 def hale(repeats: int):
-    """Notebook 04's two HALE designs, Clarabel vs SCS."""
+    """Notebook 04's three HALE designs (in its Riccati coordinates), Clarabel vs SCS."""
     from aselib import hale_norm_design as hd
     from aselib.flexible_aircraft import build_hale_model, make_hale_aircraft
     from aselib.lmi import LmiError
@@ -98,17 +98,19 @@ def hale(repeats: int):
         return hd.hale_design_plant(build_hale_model(V, 2000.0, 4, "unified", aircraft=ac, aero="quasi_steady",
                                                      gust_delay=False), weights)
 
-    family = hd.fit_speed_family(build, np.linspace(66.0, 96.0, 5), 80.0)
-    cases = (("HALE nominal H2", family.nominal, hd.h2_specs()),
+    family = hd.fit_speed_family(build, np.linspace(66.0, 96.0, 5), 80.0, riccati_channel="tracking")
+    plant_80 = family.to_coordinates(build(80.0))
+    cases = (("HALE nominal H2", plant_80, hd.h2_specs(), "state"),
+             ("HALE nominal H2, output fb", plant_80, hd.h2_specs(), "output"),
              ("HALE mixed H2+Hg, 3 vertices", [family.fitted_plant(V) for V in (66.0, 80.0, 96.0)],
-              hd.mixed_specs(weights)))
+              hd.mixed_specs(weights), "state"))
     print(f"HALE: {family.nominal.n_states} states; best of {repeats} run(s)")
-    for label, plant, specs in cases:
+    for label, plant, specs, feedback in cases:
         seconds = {}
         for solver in ("CLARABEL", "SCS"):
             t0 = time.perf_counter()
             try:
-                t, design = timed(plant, specs, solver, repeats, accept_inaccurate=True)
+                t, design = timed(plant, specs, solver, repeats, accept_inaccurate=True, feedback=feedback)
             except LmiError as exc:
                 print(f"  {label:30s} {solver:8s} failed after {time.perf_counter() - t0:.2f} s: {str(exc)[:200]}")
                 continue

@@ -43,8 +43,9 @@ weights:
   error_pole: {value: 0.05, unit: rad/s, assumption: "W_e pole: a stable near-integrator (a pole at 0 is not stabilisable by u)"}
   stress_scale: {value: 50.0, unit: MPa, assumption: "W_s = 1/(50 MPa) on the root bending stress: about a third of the 1-g trim stress (135 MPa at 80 m/s)"}
   gust_intensity: {value: 5.0, unit: m/s, assumption: "W_g = 5 m/s (static): the gust w_g = 5 w, the talk's 5 m/s gust amplitude (slide 43)"}
-  rho_tracking: {value: 10.0, unit: "-", assumption: "rho of the H2 tracking term in the mixed objective (on alpha = bound^2): the smallest of 0.06, 1, 10, 100 tried for which the robust design tracks the 100 m command within 5 % in 40 s at 80 and 96 m/s; at 100 the solve degrades"}
+  rho_tracking: {value: 10.0, unit: "-", assumption: "rho of the H2 tracking term in the mixed objective (on alpha = bound^2). Chosen in the earlier balancing-only LMI coordinates as the smallest of 0.06, 1, 10, 100 for which the robust design tracked the 100 m command within 5 % in 40 s; in the Riccati coordinates (2026-12-18) 10, 30, 100, 300 were tried: the three-vertex design reaches 78 m at 80 m/s and 93-97 m at 96 m/s in 40 s whatever rho_t (the common Lyapunov matrix dominates), and above 10 the solve is inaccurate, so 10 is kept"}
   rho_stress: {value: 1.0, unit: "-", assumption: "rho of the generalised-H2 (energy-to-peak) stress term"}
+  rho_uncertainty: {value: 0.01, unit: "-", assumption: "rho (on gamma) of the H-infinity norm of the LFT uncertainty channel, the first term of the slide-54 objective, tried in notebook 04's 'routes' table; 1e-3, 1e-2 and 1e-1 were tried (2026-12-18): none gives a gamma near 1 (all above 150) and 1e-2 is the smallest whose solve is not inaccurate"}
   tracking_note: "the tracking channel penalises the airspeed error as well as the altitude error (reference 0):
       without a throttle input the speed mode is otherwise nearly uncontrolled and the LMIs ill-conditioned (assumption)"
 manoeuvre:

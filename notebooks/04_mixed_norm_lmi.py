@@ -33,22 +33,26 @@
 # the gain applied to the states the reduced model shares with it.
 #
 # **Departures from the source, found here and stated plainly.**
-# 1. *State feedback instead of the static output feedback of slides 56–57.* The source's change of variables
-#    $M C_y = C_y X$ is tried below with the physical sensors (altitude, pitch, pitch rate, airspeed, angle of
-#    attack) and the reference-filter states: no gain is obtained (the solver's message is printed and tabled;
-#    with an earlier set of weights it was a certified infeasibility). The equality forces $X$ to leave the measured
-#    subspace invariant, and no modal quantity is measured. The design is therefore $u = K x$ over the aircraft and
-#    weight states (a full-state estimate is assumed); $K$ splits into $K_{fb}$ (aircraft and error-weight states)
-#    and $K_{ff}$ (reference-filter states).
+# 1. *Output feedback for the nominal H2 design only.* The source's change of variables $M C_y = C_y X$ (slides
+#    56–57) with the physical sensors (altitude, pitch, pitch rate, airspeed, angle of attack) and the
+#    reference-filter states gives a trusted gain for the nominal H2 tracking problem (after the LMI coordinates
+#    below were introduced; in the earlier balancing-only coordinates the solver failed). For the mixed objective at
+#    three speeds the same LMIs are certified infeasible: the equality forces $X$ to leave the measured subspace
+#    invariant, and no modal quantity is measured. The mixed design is therefore state feedback $u = K x$ over the
+#    aircraft and weight states (a full-state estimate assumed; $K$ splits into $K_{fb}$, aircraft and error-weight
+#    states, and $K_{ff}$, reference-filter states). The figures carry three controllers: "H2" (state feedback,
+#    the Riccati optimum), "H2/Hg (robust)" (state feedback, three speeds) and "H2 (output feedback)" (the
+#    source's structure, nominal plant).
 # 2. *Robustness by vertices, not by the small-gain LFT channel.* The LFT of slide 58 is built and checked
 #    (reconstruction exact to rounding), but no LMI design with $\|T_{y_\Delta u_\Delta}\|_\infty < 1$ is
-#    obtained: the closed loops' $\|T_{y_\Delta u_\Delta}\|_\infty$ are in the hundreds or more, so the
-#    small-gain theorem (unstructured $\Delta$, no D-scaling) certifies nothing; the covering-triangle polytope
-#    (vertices $(\delta_V, \delta_V^2)$ = (±1, 1), (0, −1)) gives no gain either (messages tabled below). The
-#    "H2/H∞" controller of the figures is therefore the mixed H2 (tracking) + Hg (stress) design imposed with one
-#    Lyapunov matrix at the fitted plants of 66, 80 and 96 m/s — a robust *multi-model* design, not guaranteed
-#    between the vertices — and its stability is then checked densely on the real models. The legend reads
-#    "H2/Hg (robust)"; the H∞ norm of the uncertainty channel is reported for both controllers.
+#    obtained: its minimum is about 100, so the small-gain theorem (unstructured $\Delta$, no D-scaling) certifies
+#    nothing; the covering-triangle polytope (vertices $(\delta_V, \delta_V^2)$ = (±1, 1), (0, −1)) gives no trusted
+#    gain either, and the full slide-54 objective with its H∞ term is solved but its gain is unstable between the
+#    vertices (messages tabled below). The "H2/H∞" controller of the figures is therefore the mixed H2 (tracking)
+#    + Hg (stress) design imposed with one Lyapunov matrix at the fitted plants of 66, 80 and 96 m/s — a robust
+#    *multi-model* design, not guaranteed between the vertices — and its stability is then checked densely on the
+#    real models. The legend reads "H2/Hg (robust)"; the H∞ norm of the uncertainty channel is reported for each
+#    controller.
 # 3. *Figures of slide 60/62/64 "Max. Stress vs span position"*: the spanwise maximum over time of the bending
 #    stress at the spar tube's outer fibre, recovered from the modal coordinates by the mode-displacement method
 #    (the model's own root-stress output at the root).
@@ -66,6 +70,7 @@ gust_dt = 0.005                    # output step of the gust simulation [s]
 robust_vertex_speeds = [66.0, 80.0, 96.0]   # speeds whose fitted plants carry the mixed LMIs [m/s]
 dense_speeds_n = 31                # speeds 66..96 m/s of the dense stability check
 solver = "CLARABEL"                # LMI solver (SCS: the benchmark's cross-check)
+riccati_coordinates = True         # condition the LMIs in the H2 optimum's Gramian coordinates (False: balancing only)
 
 # %%
 import time
@@ -78,7 +83,7 @@ from aselib import norm_lmi as nl
 from aselib import norm_lmi_checks as ck
 from aselib import speed_lft
 from aselib.flexible_aircraft import build_hale_model, make_hale_aircraft
-from aselib.generalized_plant import unscale_gain
+from aselib.generalized_plant import balancing_scaling
 from aselib.gusts import one_minus_cosine_gust_by_length
 from aselib.lmi import LmiError
 from aselib.datafile import load_parameters
@@ -86,7 +91,7 @@ from aselib.outputs import NotebookOutputs
 from aselib.provenance import load_paper_file
 
 out = NotebookOutputs("04_mixed_norm_lmi")
-out.cross_machine_tolerance(0.15, "measured 2026-12-17 between two machine types: the LMI syntheses (Clarabel) return different controllers from the same data (the optimum is flat), and the simulated peaks differ by up to 10.7 % (manoeuvre at 96 m/s, load factor 6.94 vs 6.27); statuses unchanged. Issue #9 notes it")
+out.cross_machine_tolerance(0.15, "measured 2026-12-17 between two machine types, before the Riccati coordinates: the LMI syntheses (Clarabel) returned different controllers from the same data (flat optima), the simulated peaks differing by up to 10.7 %. The H2 designs now reach their unique Riccati optimum; the mixed design's optimum is still flat (not re-measured on a second machine type)")
 t_start = time.perf_counter()
 design_file = hd.DESIGN_FILE
 cfg = load_parameters(design_file)  # value, unit and source/assumption of every knob, in SI
@@ -123,16 +128,23 @@ print(f"simulation model: {simulation_model(V0).sys.nstates} states")
 
 # %% [markdown]
 # ## Speed uncertainty (slide 58): quadratic fit, LFT by SVD, residual against the real models
-# The weighted plant is built at the fit speeds, all with one diagonal state scaling (balancing of the 80 m/s
-# plant: the states mix metres, radians and mass-normalised modal coordinates, and the LMIs need it), and
-# $[A\;B_u\;B_w]$ is fitted by least squares in $\delta_V$. The LFT factors $[A_i\;B_i\;B_{w,i}] = L_i R_i$ by SVD.
-# The fit is then compared with the real models at speeds *between* the fit speeds.
+# The weighted plant is built at the fit speeds, all in one set of coordinates, and $[A\;B_u\;B_w]$ is fitted by
+# least squares in $\delta_V$. The LFT factors $[A_i\;B_i\;B_{w,i}] = L_i R_i$ by SVD. The fit is then compared
+# with the real models at speeds *between* the fit speeds.
+#
+# *Coordinates.* The states mix metres, radians and mass-normalised modal coordinates, and the LMI solvers are
+# sensitive to it: with a diagonal balancing alone the nominal H2 LMI stopped 65 % above the Riccati optimum of the
+# same problem on the fitted 80 m/s plant (earlier versions of this notebook), and stops 9 % above it on the real
+# 80 m/s plant (table `coordinates`): the solver stalls on a badly scaled $X$. On top of the balancing the plants are therefore put in the coordinates in which the H2-optimal
+# closed loop's controllability Gramian is the identity (`norm_lmi_checks.riccati_coordinates`, a similarity:
+# every norm and every gain is unchanged), so the optimal $X$ is near $I$. The table `coordinates` shows both.
 
 # %%
-family = hd.fit_speed_family(design_plant, fit_speeds, V0, speed_scale)
+family = hd.fit_speed_family(design_plant, fit_speeds, V0, speed_scale,
+                             riccati_channel="tracking" if riccati_coordinates else None)
 lft = family.lft
 check_speeds = np.array([70.0, 77.0, 84.0, 92.0])
-misfit = [family.relative_misfit(design_plant(V).scale_states(family.scaling), V) for V in check_speeds]
+misfit = [family.relative_misfit(family.to_coordinates(design_plant(V)), V) for V in check_speeds]
 recon = max(np.abs(np.hstack(lft.reconstruct(float(speed_lft.normalized_speed(V, V0, speed_scale))))
                    - np.hstack([family.fit_A(V), family.fit_B_u(V), family.fit_B_w(V)])).max()
             for V in np.linspace(66, 96, 31))
@@ -151,23 +163,52 @@ out.result("mixnorm.fit.lft_rank_r1", lft.ranks[0], "-", note="rank of [A1 B1 Bw
 out.result("mixnorm.fit.lft_rank_r2", lft.ranks[1], "-", note="rank of [A2 B2 Bw2]")
 
 # %% [markdown]
-# ## The source's static output feedback ($M C_y = C_y X$, slides 56–57) with the physical sensors
-# Only the feedback measurements of the 2-DOF plant are the aircraft sensors; the reference-filter states are the
-# feed-forward measurements. The LMIs are tried on the nominal plant with the H2 tracking channel alone.
+# ## The LMI coordinates: the H2 LMI against the Riccati optimum
+# The nominal H2 state-feedback LMI is exact (Scherer et al. 1997): its optimum must equal the LQR Riccati optimum
+# of the same channel, computed without LMIs (`norm_lmi_checks`). In the balancing coordinates alone the solver
+# stops well above it; in the Riccati coordinates it reaches it.
 
 # %%
-nominal = family.nominal
-try:
-    nl.synthesize(nominal, [nl.ChannelSpec("tracking", "h2")], feedback="output", solver=solver)
-    output_feedback_message = "feasible"
-except LmiError as exc:
-    output_feedback_message = str(exc)
+nominal = family.nominal                               # the fit at dV = 0 (the LFT's centre)
+plant_V0 = family.to_coordinates(design_plant(V0))     # the real 80 m/s plant: the nominal designs' plant
+riccati = ck.h2_state_feedback_riccati(plant_V0, "tracking")
+P_bal = design_plant(V0)
+P_bal = P_bal.scale_states(balancing_scaling(P_bal.A))
+coordinate_rows = []
+for label, plant in (("diagonal balancing only (80 m/s plant)", P_bal),
+                     ("this notebook's coordinates" + (" (balancing, then Riccati)" if riccati_coordinates else ""),
+                      plant_V0)):
+    d = nl.synthesize(plant, hd.h2_specs(), solver=solver)
+    res = d.channels["tracking:h2"]
+    coordinate_rows.append([label, res.bound, res.achieved, res.achieved / riccati.level - 1])
+out.table("coordinates", ["LMI coordinates", "H2 LMI bound", "achieved (closed loop)", "achieved / Riccati - 1"],
+          coordinate_rows, caption=f"Nominal H2 tracking design, {solver}; Riccati optimum {riccati.level:.6g}")
+out.result("mixnorm.h2.tracking_h2.lmi_over_riccati_minus_1", coordinate_rows[-1][3], "-",
+           note="achieved H2 norm of the LMI gain / LQR Riccati optimum - 1, in this notebook's coordinates "
+                "(exact problem: 0 up to solver tolerance)")
+
+# %% [markdown]
+# ## The source's static output feedback ($M C_y = C_y X$, slides 56–57) with the physical sensors
+# The measurements are the aircraft sensors (altitude, pitch, pitch rate, airspeed, angle of attack: the feedback
+# part $K_{fb}$) and the reference-filter states (the feed-forward part $K_{ff}$); no modal quantity is measured.
+# The equality $M C_y = C_y X$ forces $X$ to leave the measured subspace invariant (in these coordinates a
+# different, workable restriction: with the balancing alone the solver failed). The nominal H2 tracking design is
+# feasible; the mixed objective at three speeds (below) is not (certified by the solver).
+
+# %%
+t0 = time.perf_counter()
+of_design = nl.synthesize(plant_V0, hd.h2_specs(), feedback="output", solver=solver)
+t_of = time.perf_counter() - t0
+of_res = of_design.channels["tracking:h2"]
+output_feedback_message = (f"feasible: bound {of_res.bound:.4g}, achieved {of_res.achieved:.4g} (state-feedback "
+                           f"optimum {riccati.level:.4g}); K_fb on {len(of_design.gain_blocks()['feedback'][0])} "
+                           f"sensors, K_ff on {len(of_design.gain_blocks()['feedforward'][0])} reference states")
 print("static output feedback (M C_y = C_y X):", output_feedback_message)
 
 # %% [markdown]
-# ## The two controllers
+# ## The state-feedback controllers
 # * **H2**: the H2 norm of the tracking channel (references → $W_e e$, $W_u u$; $z_{rigid}$ of slide 53 sees the
-#   manoeuvre commands only) at the nominal plant alone, checked against the LQR Riccati optimum
+#   manoeuvre commands only) at the real 80 m/s plant alone, checked against the LQR Riccati optimum
 #   (`norm_lmi_checks`). It ignores the gust and the stresses.
 # * **H2/Hg (robust)**: $\rho_t\,\alpha_{H2}^{tracking} + \rho_s\,\alpha_{Hg}^{stress}$ with both LMIs imposed at the
 #   fitted plants of 66, 80 and 96 m/s with one Lyapunov matrix; the stress channel ($z_{flexible}$) sees the
@@ -177,15 +218,20 @@ print("static output feedback (M C_y = C_y X):", output_feedback_message)
 
 # %%
 t0 = time.perf_counter()
-h2_design = nl.synthesize(nominal, hd.h2_specs(), solver=solver)
+h2_design = nl.synthesize(plant_V0, hd.h2_specs(), solver=solver)
 t_h2 = time.perf_counter() - t0
-riccati = ck.h2_state_feedback_riccati(nominal, "tracking")
 vertices = [family.fitted_plant(V) for V in robust_vertex_speeds]
 mixed_specs = hd.mixed_specs(weights)
 t0 = time.perf_counter()
 mixed_design = nl.synthesize(vertices, mixed_specs, solver=solver, accept_inaccurate=True)
 t_mixed = time.perf_counter() - t0
 print(f"H2: {t_h2:.1f} s, mixed: {t_mixed:.1f} s (status {mixed_design.solution.status})")
+try:
+    nl.synthesize(vertices, mixed_specs, feedback="output", solver=solver, accept_inaccurate=True)
+    of_mixed_message = "feasible"
+except LmiError as exc:
+    of_mixed_message = str(exc)
+print("mixed objective by output feedback:", of_mixed_message)
 try:
     nl.synthesize(family.triangle_plants(), [nl.ChannelSpec("tracking", "h2")], solver=solver)
     triangle_message = "feasible"
@@ -203,41 +249,83 @@ try:
 except LmiError as exc:
     lft_design, lft_message = None, str(exc)
 print("LFT small-gain route:", lft_message)
-out.table("routes", ["route", "outcome"],
-          [["static output feedback, M C_y = C_y X (slides 56-57), H2 tracking, nominal plant", output_feedback_message],
-           ["covering triangle (slide 58 polytope), H2 tracking", triangle_message],
-           ["LFT channel, min ||T_ydelta,udelta||_inf (small gain needs < 1)", lft_message]],
-          caption="The source's output feedback and the two guaranteed robust routes on the HALE plant")
-delta_norm = {name: nl.hinf_norm(robust_plant.closed_loop(d.K, "delta")) for name, d in
-              (("H2", h2_design), ("H2/Hg (robust)", mixed_design))}
-print("||T_ydelta,udelta||_inf of the two controllers:", delta_norm)
+
+# %% [markdown]
+# The whole objective of slide 54, $\rho_\Delta \gamma_\Delta + \rho_t \alpha_{H2} + \rho_s \alpha_{Hg}$, with the
+# H∞ term on the LFT channel at the nominal plant and the H2/Hg terms at the three speeds, is tried too
+# ($\rho_\Delta$ in the design file); its gain is checked on the real models across the speed range.
 
 # %%
-K = {"H2": unscale_gain(h2_design.K, family.scaling), "H2/Hg (robust)": unscale_gain(mixed_design.K, family.scaling)}
+def dense_worst_pole(K_physical, feedback="state", speeds=np.linspace(fit_speeds[0], fit_speeds[-1], 31)):
+    P_design = design_plant(V0)
+    return max(hd.closed_loop_poles(K_physical, P_design, design_plant(V), feedback).real.max() for V in speeds)
+
+
+i_nominal = int(np.argmin(np.abs(np.asarray(robust_vertex_speeds) - V0)))   # the LFT is centred there
+try:
+    full_objective = nl.synthesize(
+        [family.with_uncertainty_channel(P) for P in vertices],
+        mixed_specs + [nl.ChannelSpec("delta", "hinf", weights.rho_uncertainty, vertices=(i_nominal,))],
+        solver=solver, accept_inaccurate=True)
+    r = full_objective.channels["delta:hinf"]
+    worst = dense_worst_pole(family.physical_gain(full_objective.K))
+    full_objective_message = (f"solved ({full_objective.solution.status}): ||T_ydelta,udelta||_inf bound {r.bound:.4g}, "
+                              f"achieved {r.achieved:.4g}; on the real models 66-96 m/s max Re(pole) = {worst:.2g} 1/s"
+                              f"{' (unstable between the vertices: not used)' if worst >= 0 else ''}")
+except LmiError as exc:
+    full_objective_message = str(exc)
+print("slide-54 objective with the H-infinity term:", full_objective_message)
+out.table("routes", ["route", "outcome"],
+          [["static output feedback, M C_y = C_y X (slides 56-57), H2 tracking, nominal plant", output_feedback_message],
+           ["static output feedback, mixed H2 + Hg at 66, 80, 96 m/s", of_mixed_message],
+           ["covering triangle (slide 58 polytope), H2 tracking", triangle_message],
+           ["LFT channel, min ||T_ydelta,udelta||_inf (small gain needs < 1)", lft_message],
+           [f"slide-54 objective: rho_delta = {weights.rho_uncertainty:g} on gamma_delta (nominal) + H2 + Hg "
+            "(66, 80, 96 m/s)", full_objective_message]],
+          caption="The source's output feedback, the two guaranteed robust routes and the full slide-54 objective on "
+                  "the HALE plant")
+def delta_hinf(design):
+    """||T_ydelta,udelta||_inf about the fitted nominal, or None where the loop is unstable there."""
+    cl = robust_plant.closed_loop(design.K, "delta", design.feedback)
+    return nl.hinf_norm(cl) if np.linalg.eigvals(cl.A).real.max() < 0 else None
+
+
+delta_norm = {name: delta_hinf(d) for name, d in
+              (("H2", h2_design), ("H2/Hg (robust)", mixed_design), ("H2 (output feedback)", of_design))}
+print("||T_ydelta,udelta||_inf of the controllers:", delta_norm)
+
+# %%
+designs = {"H2": h2_design, "H2/Hg (robust)": mixed_design, "H2 (output feedback)": of_design}
+TAG = {"H2": "h2", "H2/Hg (robust)": "mixed", "H2 (output feedback)": "h2_of"}
+COLOR = {"H2": "C0", "H2/Hg (robust)": "C3", "H2 (output feedback)": "C2"}
+FEEDBACK = {name: d.feedback for name, d in designs.items()}
+# state feedback: the gain on the physical states; output feedback: u = K y needs no conversion
+K = {name: family.physical_gain(d.K) if d.feedback == "state" else d.K for name, d in designs.items()}
 P0 = design_plant(V0)
 rows = []
-for name, d in (("H2", h2_design), ("H2/Hg (robust)", mixed_design)):
+for name, d in designs.items():
     for key, res in d.channels.items():
         rows.append([name, key, "nominal" if len(res.achieved_per_vertex) == 1 else
                      ", ".join(f"{v:g}" for v in robust_vertex_speeds) + " m/s", res.bound, res.achieved, res.gap])
     for ch, norm in (("tracking", "h2"), ("stress", "hg")):
         if f"{ch}:{norm}" not in d.channels:
             rows.append([name, f"{ch}:{norm}", "nominal (not designed)", None,
-                         nl.achieved_norm(nominal.closed_loop(d.K, ch), norm), None])
-    rows.append([name, "delta:hinf", "LFT channel (not designed)", None, delta_norm[name], None])
+                         nl.achieved_norm(plant_V0.closed_loop(d.K, ch, d.feedback), norm), None])
+    rows.append([name, "delta:hinf", "LFT channel (not designed)", None,
+                 "unstable at the fitted nominal" if delta_norm[name] is None else delta_norm[name], None])
 rows.append(["LQR (Riccati)", "tracking:h2", "nominal", None, riccati.level, None])
 out.table("norms", ["controller", "channel:norm", "plants", "LMI bound", "achieved (closed loop)",
                     "bound/achieved - 1"], rows,
           caption="Each norm recomputed from the closed loop (Gramians, python-control H-inf) against its LMI bound")
-for name, d in (("h2", h2_design), ("mixed", mixed_design)):
+for name, d in designs.items():
     for key, res in d.channels.items():
         tag = key.replace(":", "_")
-        out.result(f"mixnorm.{name}.{tag}.bound", res.bound, "-", note="LMI bound on the norm (worst vertex)")
-        out.result(f"mixnorm.{name}.{tag}.achieved", res.achieved, "-", note="recomputed from the closed loop")
+        out.result(f"mixnorm.{TAG[name]}.{tag}.bound", res.bound, "-", note="LMI bound on the norm (worst vertex)")
+        out.result(f"mixnorm.{TAG[name]}.{tag}.achieved", res.achieved, "-", note="recomputed from the closed loop")
 out.result("mixnorm.h2.tracking_h2.riccati_optimum", riccati.level, "-", note="LQR Riccati optimum, independent")
 for name, v in delta_norm.items():
-    out.result(f"mixnorm.{'h2' if name == 'H2' else 'mixed'}.delta_hinf.achieved", v, "-",
-               note="small gain would need < 1")
+    if v is not None:
+        out.result(f"mixnorm.{TAG[name]}.delta_hinf.achieved", v, "-", note="small gain would need < 1")
 
 # %% [markdown]
 # ## Closed-loop stability over the speed range, on the real models (not the fit)
@@ -248,26 +336,34 @@ max_re = {name: {"reduced": [], "full": []} for name in K}
 for V in dense:
     reduced, full = design_plant(V), hd.hale_design_plant(simulation_model(V), weights)
     for name, k in K.items():
-        max_re[name]["reduced"].append(hd.closed_loop_poles(k, P0, reduced).real.max())
-        max_re[name]["full"].append(hd.closed_loop_poles(k, P0, full).real.max())
+        max_re[name]["reduced"].append(hd.closed_loop_poles(k, P0, reduced, FEEDBACK[name]).real.max())
+        max_re[name]["full"].append(hd.closed_loop_poles(k, P0, full, FEEDBACK[name]).real.max())
 fig, ax = plt.subplots(figsize=(7, 4.2))
-for name, color in (("H2", "C0"), ("H2/Hg (robust)", "C3")):
-    ax.plot(dense, max_re[name]["reduced"], color=color, ls="--", label=f"{name}, synthesis model")
-    ax.plot(dense, max_re[name]["full"], color=color, label=f"{name}, full model (Jones, 6 modes)")
+for name in K:
+    ax.plot(dense, max_re[name]["reduced"], color=COLOR[name], ls="--", label=f"{name}, synthesis model")
+    ax.plot(dense, max_re[name]["full"], color=COLOR[name], label=f"{name}, full model (Jones, 6 modes)")
 ax.axhline(0, color="k", lw=0.8)
 ax.set_yscale("symlog", linthresh=1e-3)
 ax.set_xlabel("Airspeed V (m/s)")
 ax.set_ylabel("max Re(closed-loop pole) (1/s)")
 ax.set_title("Closed-loop stability, 66-96 m/s")
 ax.legend(fontsize=8, loc="center left")
-out.figure(fig, "stability_vs_speed", speed=dense, **{f"{'h2' if n == 'H2' else 'mixed'}_{m}": np.array(v)
+out.figure(fig, "stability_vs_speed", speed=dense, **{f"{TAG[n]}_{m}": np.array(v)
                                                       for n in max_re for m, v in max_re[n].items()})
+NEUTRAL = 1e-4     # 1/s: a slowest pole this close to the axis is the neutral speed mode; its sign is solver noise
+
+
+def slowest_pole(values):
+    worst = float(max(values))
+    return (0.0, " (within +-1e-4 1/s of the axis: neutral, saved as 0)") if abs(worst) < NEUTRAL else (worst, "")
+
+
 for name in K:
-    tag = "h2" if name == "H2" else "mixed"
-    out.result(f"mixnorm.{tag}.max_real_pole_66_96.full", max(max_re[name]["full"]), "1/s",
-               note="max over 31 speeds 66-96 m/s of max Re(pole), full simulation model")
-    out.result(f"mixnorm.{tag}.max_real_pole_66_96.reduced", max(max_re[name]["reduced"]), "1/s",
-               note="the same, synthesis model")
+    tag = TAG[name]
+    for model, what in (("full", "full simulation model"), ("reduced", "synthesis model")):
+        value, neutral = slowest_pole(max_re[name][model])
+        out.result(f"mixnorm.{tag}.max_real_pole_66_96.{model}", value, "1/s",
+                   note=f"max over {len(dense)} speeds 66-96 m/s of max Re(pole), {what}{neutral}")
 
 # %% [markdown]
 # ## Responses (layout of slides 59–64), simulated on the full model
@@ -286,7 +382,7 @@ for kind, V, T, dt in cases:
     t = np.arange(0.0, T + dt / 2, dt)
     trim_stress = span.stress(model.trim.xi)
     for name, k in K.items():
-        cl = hd.closed_loop_system(model, k, P0, weights)
+        cl = hd.closed_loop_system(model, k, P0, weights, FEEDBACK[name])
         if kind == "maneuver":
             r = cl.simulate(t, ref_altitude=np.where(t >= 0, h_cmd, 0.0))
         else:
@@ -297,13 +393,21 @@ for kind, V, T, dt in cases:
         responses[(kind, V, name)] = r
 
 
+def stable_at(name, V):
+    """Whether controller `name` keeps the full model stable at V (neutral speed mode allowed)."""
+    return max_re[name]["full"][int(np.argmin(np.abs(dense - V)))] <= NEUTRAL
+
+
 def case_figure(kind, V):
     fig, axes = plt.subplots(2, 2, figsize=(7, 6.4))
     arrays = {}
-    diverging = [n for n in K if max_re[n]["full"][int(np.argmin(np.abs(dense - V)))] > 0]
-    for name, color in (("H2", "C0"), ("H2/Hg (robust)", "C3")):
+    # an unstable loop's response grows exponentially: its numbers say nothing and do not repeat across machines
+    diverging = [n for n in K if not stable_at(n, V)]
+    for name in K:
+        if name in diverging:
+            continue
+        color, tag = COLOR[name], TAG[name]
         r = responses[(kind, V, name)]
-        tag = "h2" if name == "H2" else "mixed"
         axes[0, 0].plot(r["t"], 1 + r["load_factor"], color=color, label=name)
         axes[1, 0].plot(r["t"], r["altitude"], color=color)
         axes[0, 1].plot(r["t"], r["root_bending_moment"], color=color)
@@ -320,15 +424,9 @@ def case_figure(kind, V):
         ax.set_xlabel("Time (s)")
     axes[1, 1].set_xlabel("Span position y/(b/2)")
     axes[1, 1].set_ylim(bottom=0)
-    if diverging:        # keep the stable controller readable; the unstable one leaves the axes
-        r = responses[(kind, V, "H2/Hg (robust)")]
-        for ax, y in ((axes[0, 0], 1 + r["load_factor"]), (axes[1, 0], r["altitude"]),
-                      (axes[0, 1], r["root_bending_moment"])):
-            pad = 0.5 * (y.max() - y.min()) + 1e-9
-            ax.set_ylim(y.min() - pad, y.max() + pad)
-        axes[1, 1].set_ylim(0, 2 * r["max_stress"].max() / 1e6)
-        axes[1, 0].text(0.03, 0.05, f"{', '.join(diverging)}: unstable at {V:g} m/s\n(diverges, leaves the axes)",
-                        transform=axes[1, 0].transAxes, fontsize=8, color="C0")
+    if diverging:
+        axes[1, 0].text(0.03, 0.05, f"{', '.join(diverging)}: unstable at {V:g} m/s\n(diverges; not plotted)",
+                        transform=axes[1, 0].transAxes, fontsize=8, color=COLOR[diverging[0]])
     axes[0, 0].legend(fontsize=8)
     what = "Altitude manoeuvre" if kind == "maneuver" else f"1-cos gust, L_g = {gust_length:g} m"
     fig.suptitle(f"{what}, V = {V:g} m/s (full model)")
@@ -342,15 +440,19 @@ for kind, V, _, _ in cases:
 
 # %% [markdown]
 # ## Peak values against the slides' axis ranges (figure-level comparison)
-# Each slide's axis range bounds the plotted curves of both controllers; our value is the envelope over both
-# controllers. Status rule: an axis limit is not a computed value, and the source's weights, command and gust
+# Each slide's axis range bounds the plotted curves of its two controllers (H2 and H2/H∞); our value is the
+# envelope over our two counterparts, "H2" and "H2/Hg (robust)" (the output-feedback curve is ours, not the
+# slides'). Status rule: an axis limit is not a computed value, and the source's weights, command and gust
 # amplitude are unknown, so nothing is `reproduced`: inside the slide's axis range → `not-reproducible` (consistent
 # with the figure, nothing more can be said); outside it → `differs` (the reason in the note).
 
 # %%
+SLIDE_CONTROLLERS = ("H2", "H2/Hg (robust)")
+
+
 def envelope(kind, V, quantity):
     vals = []
-    for name in K:
+    for name in [n for n in SLIDE_CONTROLLERS if stable_at(n, V)]:
         r = responses[(kind, V, name)]
         vals.append({"load_factor": 1 + r["load_factor"], "altitude": r["altitude"],
                      "root_moment": r["root_bending_moment"], "max_stress": r["max_stress"] / 1e6}[quantity])
@@ -372,17 +474,17 @@ for e in paper:
     a_lo = e.value if which == "axis_min" else (other if other is not None else 0.0)
     a_hi = e.value if which == "axis_max" else (other if other is not None else np.inf)
     inside = a_lo <= lo and hi <= a_hi
-    unstable = [n for n in K if max(max_re[n]["full"][int(np.argmin(np.abs(dense - V)))], 0) > 0]
-    note = (f"figure-level: our {'minimum' if which == 'axis_min' else 'maximum'} over both controllers "
+    unstable = [n for n in SLIDE_CONTROLLERS if not stable_at(n, V)]
+    note = (f"figure-level: our {'minimum' if which == 'axis_min' else 'maximum'} over H2 and H2/Hg "
             f"{value:.4g} {e.unit}; range of our curves [{lo:.4g}, {hi:.4g}], slide axis "
             f"[{a_lo:.4g}, {a_hi:.4g}]; ")
-    for n in K:
+    for n in [n for n in SLIDE_CONTROLLERS if stable_at(n, V)]:
         r = responses[(kind, V, n)]
         y = {"load_factor": 1 + r["load_factor"], "altitude": r["altitude"], "root_moment": r["root_bending_moment"],
              "max_stress": r["max_stress"] / 1e6}[quantity]
         note += f"{n} [{y.min():.4g}, {y.max():.4g}]; "
     if unstable:
-        note += f"{', '.join(unstable)} unstable at this speed on our model (diverging response); "
+        note += f"{', '.join(unstable)} unstable at this speed on our model (diverging, left out of the envelope); "
     if inside:
         status = "not-reproducible"
         note += "inside the slide's axis range; an axis limit is not a computed value and the weights are unknown"
@@ -393,36 +495,47 @@ for e in paper:
     out.result(e.id, value, e.unit, status=status, note=note)
     peak_rows.append([e.id, e.value, value, lo, hi, status])
 for name in K:
-    tag = "h2" if name == "H2" else "mixed"
+    tag = TAG[name]
     for kind, V, _, _ in cases:
+        if not stable_at(name, V):
+            continue
         r = responses[(kind, V, name)]
         out.result(f"mixnorm.{kind}_{V:g}.{tag}.peak_max_stress", float(r["max_stress"].max() / 1e6), "MPa",
                    note="spanwise maximum of |trim + incremental| bending stress")
         out.result(f"mixnorm.{kind}_{V:g}.{tag}.peak_abs_root_moment_increment",
                    float(np.abs(r["root_bending_moment"]).max()), "N m", note="")
 for kind, V, _, _ in cases:
+    if not (stable_at("H2", V) and stable_at("H2/Hg (robust)", V)):
+        continue
     peak = {n: responses[(kind, V, n)]["max_stress"].max() for n in K}
     out.result(f"mixnorm.{kind}_{V:g}.max_stress_mixed_over_h2", peak["H2/Hg (robust)"] / peak["H2"], "-",
-               note="ratio of the spanwise-maximum stress peaks, mixed / H2 (H2 diverges where it is unstable)")
+               note="ratio of the spanwise-maximum stress peaks, mixed / H2 (where both are stable)")
 out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our max", "status"], peak_rows,
-          caption="Envelope of both controllers' responses vs the slides' printed axis limits (figure-level)")
+          caption="Envelope of the H2 and H2/Hg responses vs the slides' printed axis limits (figure-level)")
 
 # %% [markdown]
 # ## What the figures show
 # * The fit of slide 58 matches the real models between the fit speeds to a few 1e-4 (relative), and its LFT
 #   reproduces the fit exactly; but neither guaranteed robust route (small-gain LFT, covering triangle) yields a
-#   gain here, and the source's static output feedback yields none with physical sensors (table `routes`).
-# * The nominal H2 design tracks the command quickly but is not robust: it loses stability above about 91-92 m/s
-#   (figure `stability_vs_speed`), so at 96 m/s (slide 63's case) it diverges; on the real models the multi-vertex
-#   mixed design stays stable from 66 to 96 m/s, on the synthesis and on the full model, though its slowest pole
-#   is only just stable (about -7e-5 1/s at worst, near 89 m/s: `max_real_pole_66_96`).
-# * The H2 LMI's bound (table `norms`) is well above the LQR Riccati optimum of the same channel on this
-#   ill-conditioned plant (tighter solver tolerances do not close the gap): the LMI gain is verified, not optimal.
-# * The mixed design trades a slower climb for lower loads: smaller root-moment and stress peaks in the gust cases
-#   (it weights the gust's stress; the H2 design ignores the gust), and a lower manoeuvre stress at 80 m/s — the
-#   qualitative claim of slides 59–64 (ratios recorded as `max_stress_mixed_over_h2`).
-# * The LMI bounds of the mixed design are far above the achieved norms (one Lyapunov matrix for two channels and
-#   three vertices): every bound holds (verified), but it is a loose certificate, as the library's notes predicted.
+#   trusted gain here, nor does the full slide-54 objective (table `routes`).
+# * With the LMIs solved to their optimum (table `coordinates`: the H2 LMI now equals the Riccati optimum to
+#   1e-6), the nominal H2 design is fragile: stable from 66 to 80 m/s, its design speed, and unstable from 81 m/s
+#   up (poles up to +8 1/s at 96 m/s; figure `stability_vs_speed`), so at 96 m/s (slide 63's case) it diverges.
+#   The earlier version of this notebook (balancing-only coordinates, fitted nominal plant) used an LMI gain 65 %
+#   above that plant's optimum, which happened to stay stable to about 91 m/s: its robustness was a solver artefact.
+# * The source's static output feedback (nominal H2, physical sensors) and the multi-vertex mixed design do not
+#   diverge anywhere from 66 to 96 m/s on either model, but both leave the speed mode (no throttle) neutral: their
+#   slowest poles lie within 1e-4 1/s of the axis (about -5e-5 and -1e-5 1/s in the run shown; the mixed design's
+#   sign at 96 m/s changed between solves), saved as 0 in `max_real_pole_66_96`.
+# * The slides' qualitative claim, lower stresses with the mixed controller, is **not reproduced** with our weights:
+#   the mixed design's stress peaks are above the H2 design's where both are stable (80 m/s manoeuvre, 80 and
+#   68 m/s gusts; ratios `max_stress_mixed_over_h2`), and the output-feedback H2 design has the lowest stresses of
+#   the three there. The mixed design's common Lyapunov matrix over three speeds dominates it: its response hardly
+#   changes with rho_t from 10 to 300 (tried; the design file says so), and it reaches only about 78 of the
+#   100 m command at 80 m/s in 40 s.
+# * The LMI bounds of the mixed and output-feedback designs are far above the achieved norms (one Lyapunov matrix
+#   for two channels and three vertices; the structure M C_y = C_y X): every bound holds (verified), but it is a
+#   loose certificate, as the library's notes predicted.
 # * Amplitudes differ from the slides' axes where noted (e.g. the gust's altitude excursion): the weights, the
 #   command, the gust amplitude and the aircraft's structure are assumptions here.
 
@@ -435,7 +548,8 @@ out.result("mixnorm.gust.length", gust_length, "m")
 out.result("mixnorm.maneuver.duration", maneuver_duration, "s")
 out.result("mixnorm.gust.duration", gust_duration, "s")
 # Wall times vary from run to run: printed, not saved (benchmarks/04_norm_lmi.py measures them).
-print(f"synthesis wall time with {solver}: H2 {t_h2:.2f} s, mixed (3 vertices) {t_mixed:.2f} s")
+print(f"synthesis wall time with {solver}: H2 {t_h2:.2f} s, mixed (3 vertices) {t_mixed:.2f} s, "
+      f"output feedback {t_of:.2f} s")
 print(f"notebook compute time so far {time.perf_counter() - t_start:.1f} s")
 
 # %%

@@ -11,7 +11,7 @@ import scipy.linalg
 from aselib import norm_lmi as nl
 from aselib import norm_lmi_checks as ck
 from aselib import speed_lft, two_dof
-from aselib.generalized_plant import GeneralizedPlant
+from aselib.generalized_plant import GeneralizedPlant, unscale_gain
 from aselib.lmi import LmiInfeasible
 
 # two lightly damped coupled modes (positions x1, x3; velocities x2, x4)
@@ -160,6 +160,44 @@ def test_clarabel_and_scs_agree_on_a_mixed_synthesis():
 
 
 # -- static output feedback (slides 56-57) ------------------------------------------------------------------------
+def test_spec_restricted_to_a_vertex_is_imposed_there_only():
+    """Two vertices with the same dynamics, the second with a 10x disturbance: H2 at both costs 10x the H2
+    optimum of the first alone (norms scale with B_w), restricted to vertex 0 it costs that optimum."""
+    P = two_mode_plant()
+    loud = P.with_A(B_w=10 * P.B_w)
+    alone = nl.synthesize(P, [nl.ChannelSpec("perf", "h2")]).channels["perf:h2"]
+    both = nl.synthesize([P, loud], [nl.ChannelSpec("perf", "h2")]).channels["perf:h2"]
+    first = nl.synthesize([P, loud], [nl.ChannelSpec("perf", "h2", vertices=(0,))]).channels["perf:h2"]
+    assert both.bound == pytest.approx(10 * alone.bound, rel=1e-4)
+    assert first.bound == pytest.approx(alone.bound, rel=1e-4)
+    assert len(first.achieved_per_vertex) == 1 and len(both.achieved_per_vertex) == 2
+    with pytest.raises(ValueError, match="vertex index 2 but only 2 plant"):
+        nl.synthesize([P, loud], [nl.ChannelSpec("perf", "h2", vertices=(2,))])
+    with pytest.raises(ValueError, match="vertices must be distinct non-negative"):
+        nl.ChannelSpec("perf", "h2", vertices=(0, 0))
+
+
+def test_riccati_coordinates_are_a_similarity_that_makes_the_optimal_gramian_identity():
+    P = two_mode_plant()
+    T = ck.riccati_coordinates(P, "perf")
+    Ps = P.transform_states(T)
+    opt = ck.h2_state_feedback_riccati(P, "perf")
+    opt_s = ck.h2_state_feedback_riccati(Ps, "perf")
+    assert opt_s.level == pytest.approx(opt.level, rel=1e-9)
+    np.testing.assert_allclose(unscale_gain(opt_s.K, T), opt.K, rtol=1e-6, atol=1e-9)
+    # in the new coordinates the optimal closed loop's Gramian is I up to the regularisation
+    B = Ps.channel("perf")[0]
+    G = scipy.linalg.solve_continuous_lyapunov(Ps.A + Ps.B_u @ opt_s.K, -B @ B.T)
+    np.testing.assert_allclose(G, np.eye(4), atol=1e-4)   # I - reg lambda_max T^-1 T^-T, reg = 1e-6
+    # and the LMI optimum equals the Riccati optimum there
+    lmi = nl.synthesize(Ps, [nl.ChannelSpec("perf", "h2")]).channels["perf:h2"]
+    assert lmi.achieved == pytest.approx(opt.level, rel=1e-5)
+    with pytest.raises(ValueError, match="nearly so"):
+        P.transform_states(np.diag([1.0, 1.0, 1.0, 0.0]))
+    with pytest.raises(ValueError, match="must be 4x4"):
+        P.transform_states(np.eye(3))
+
+
 def test_output_feedback_with_full_measurement_equals_state_feedback():
     plant = two_mode_plant(C_y=np.eye(4))
     sf = nl.synthesize(plant, [nl.ChannelSpec("perf", "h2")])
