@@ -49,8 +49,9 @@ from .lmi import DEFAULT_SOLVER, LmiInfeasible, LmiSolution, LmiSolverFailure, s
 
 NORMS = ("h2", "hg", "hinf")
 #: explicit solver tolerances used when the caller gives none (SCS's defaults are looser than the 1e-4 agreement
-#: asked of the norm checks; Clarabel at 1e-8 stalled at "optimal_inaccurate" on a 20-state mixed problem)
-SOLVER_SETTINGS = {"CLARABEL": {"tol_gap_abs": 1e-7, "tol_gap_rel": 1e-7, "tol_feas": 1e-7},
+#: asked of the norm checks; Clarabel at 1e-8 stalled at "optimal_inaccurate" on a 20-state mixed problem); one
+#: Clarabel thread, so that a flat optimum does not move with the machine's core count (as in robust_lmi)
+SOLVER_SETTINGS = {"CLARABEL": {"tol_gap_abs": 1e-7, "tol_gap_rel": 1e-7, "tol_feas": 1e-7, "max_threads": 1},
                    "SCS": {"eps_abs": 1e-7, "eps_rel": 1e-7, "max_iters": 200000}}
 
 

@@ -45,8 +45,8 @@
 #    source's structure, nominal plant).
 # 2. *Robustness by vertices, not by the small-gain LFT channel.* The LFT of slide 58 is built and checked
 #    (reconstruction exact to rounding), but no LMI design with $\|T_{y_\Delta u_\Delta}\|_\infty < 1$ is
-#    obtained: its minimum is about 100, so the small-gain theorem (unstructured $\Delta$, no D-scaling) certifies
-#    nothing; the covering-triangle polytope (vertices $(\delta_V, \delta_V^2)$ = (±1, 1), (0, −1)) gives no trusted
+#    obtained: its minimum is about 100, so the small-gain theorem (unstructured $\Delta$) certifies nothing, and
+#    with block scalings that respect the repeated-scalar structure the least scaled gain is still about 2; the covering-triangle polytope (vertices $(\delta_V, \delta_V^2)$ = (±1, 1), (0, −1)) gives no trusted
 #    gain either, and the full slide-54 objective with its H∞ term is solved but its gain is unstable between the
 #    vertices (messages tabled below). The "H2/H∞" controller of the figures is therefore the mixed H2 (tracking)
 #    + Hg (stress) design imposed with one Lyapunov matrix at the fitted plants of 66, 80 and 96 m/s — a robust
@@ -81,7 +81,7 @@ import numpy as np
 from aselib import hale_norm_design as hd
 from aselib import norm_lmi as nl
 from aselib import norm_lmi_checks as ck
-from aselib import speed_lft
+from aselib import dscaling, speed_lft
 from aselib.flexible_aircraft import build_hale_model, make_hale_aircraft
 from aselib.generalized_plant import balancing_scaling
 from aselib.gusts import one_minus_cosine_gust_by_length
@@ -251,6 +251,24 @@ except LmiError as exc:
 print("LFT small-gain route:", lft_message)
 
 # %% [markdown]
+# The unstructured small gain treats $\Delta$ as any matrix of norm ≤ 1; the speed enters as two repeated scalars,
+# $\Delta = \mathrm{diag}(\delta_V I_{r_1}, \delta_V^2 I_{r_2})$, so block scalings $D = \mathrm{blkdiag}(D_1, D_2)$
+# that commute with it may be used (`aselib.dscaling`: gain and scalings together, least $\gamma$ by bisection,
+# each accepted point verified by the scaled closed loop's H∞ norm).
+
+# %%
+try:
+    scaled = dscaling.min_scaled_gain(robust_plant, "delta", lft.ranks, rtol=1e-2, solver=solver)
+    scaled_message = (f"least scaled gain {scaled.scaled_hinf:.4g} (no verified solution at {scaled.lower:.4g}): "
+                      f"{'certifies' if scaled.certifies else 'does not certify'} robust stability")
+    out.result("mixnorm.lft.dscaled_gain", scaled.scaled_hinf, "-",
+               note="least ||D^1/2 T D^-1/2||_inf of the LFT channel over block scalings and state-feedback gains "
+                    "(small gain needs < 1)")
+except LmiError as exc:
+    scaled_message = str(exc)
+print("D-scaled small gain:", scaled_message)
+
+# %% [markdown]
 # The whole objective of slide 54, $\rho_\Delta \gamma_\Delta + \rho_t \alpha_{H2} + \rho_s \alpha_{Hg}$, with the
 # H∞ term on the LFT channel at the nominal plant and the H2/Hg terms at the three speeds, is tried too
 # ($\rho_\Delta$ in the design file); its gain is checked on the real models across the speed range.
@@ -280,9 +298,10 @@ out.table("routes", ["route", "outcome"],
            ["static output feedback, mixed H2 + Hg at 66, 80, 96 m/s", of_mixed_message],
            ["covering triangle (slide 58 polytope), H2 tracking", triangle_message],
            ["LFT channel, min ||T_ydelta,udelta||_inf (small gain needs < 1)", lft_message],
+           ["LFT channel with block scalings D = blkdiag(D1, D2) (repeated scalars dV, dV^2)", scaled_message],
            [f"slide-54 objective: rho_delta = {weights.rho_uncertainty:g} on gamma_delta (nominal) + H2 + Hg "
             "(66, 80, 96 m/s)", full_objective_message]],
-          caption="The source's output feedback, the two guaranteed robust routes and the full slide-54 objective on "
+          caption="The source's output feedback, the guaranteed robust routes and the full slide-54 objective on "
                   "the HALE plant")
 def delta_hinf(design):
     """||T_ydelta,udelta||_inf about the fitted nominal, or None where the loop is unstable there."""
@@ -516,8 +535,10 @@ out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our ma
 # %% [markdown]
 # ## What the figures show
 # * The fit of slide 58 matches the real models between the fit speeds to a few 1e-4 (relative), and its LFT
-#   reproduces the fit exactly; but neither guaranteed robust route (small-gain LFT, covering triangle) yields a
-#   trusted gain here, nor does the full slide-54 objective (table `routes`).
+#   reproduces the fit exactly; but neither guaranteed robust route (small-gain LFT, unstructured or with block
+#   scalings, and the covering triangle) yields a trusted gain here, nor does the full slide-54 objective (table
+#   `routes`). The scalings lower the small-gain level from about 100 to about 2: closer, still no certificate
+#   (for complex $\delta$; a real-parameter multiplier could do better and was not tried).
 # * With the LMIs solved to their optimum (table `coordinates`: the H2 LMI now equals the Riccati optimum to
 #   1e-6), the nominal H2 design is fragile: stable from 66 to 80 m/s, its design speed, and unstable from 81 m/s
 #   up (poles up to +8 1/s at 96 m/s; figure `stability_vs_speed`), so at 96 m/s (slide 63's case) it diverges.

@@ -1,0 +1,56 @@
+"""aselib.dscaling: the scaled small gain against an analytic case, its synthesis on a plant that the unstructured
+small gain cannot certify, and bad input."""
+import numpy as np
+import pytest
+
+from aselib import dscaling
+from aselib import norm_lmi as nl
+from aselib.generalized_plant import GeneralizedPlant
+
+
+def crossed_lags(a=8.0, b=0.5, control=False):
+    """T(s) = [[0, a/(s+1)], [b/(s+1), 0]] from u_delta to y_delta: ||T||_inf = max(a, b), while scaling by
+    D = diag(d, 1) gives [[0, a d^-1/2 ...]]: min over diagonal D of ||D^1/2 T D^-1/2||_inf = sqrt(a b)."""
+    A = -np.eye(2)
+    B = np.array([[0.0, 1.0], [1.0, 0.0]])            # x1' = -x1 + u2, x2' = -x2 + u1
+    C = np.diag([a, b])                                # y1 = a x1, y2 = b x2
+    B_u = np.array([[1.0], [0.0]]) if control else np.zeros((2, 1))
+    return GeneralizedPlant(A, B, B_u, {"delta": C}, D_zu={"delta": np.zeros((2, 1))})
+
+
+def test_scaled_gain_of_crossed_lags_is_the_geometric_mean():
+    P = crossed_lags()
+    unstructured = nl.hinf_norm(P.closed_loop(np.zeros((1, 2)), "delta"))
+    assert unstructured == pytest.approx(8.0, rel=1e-6)
+    res = dscaling.min_scaled_gain(P, "delta", (1, 1), synthesize=False, rtol=1e-4)
+    assert res.scaled_hinf == pytest.approx(2.0, rel=1e-3)
+    assert res.lower <= res.gamma and res.scaled_hinf <= res.gamma * (1 + 1e-4)   # verified to rtol
+    # a repeated scalar (one full 2x2 block) allows any D > 0: the same optimum here (the spectral radius at w = 0)
+    full = dscaling.min_scaled_gain(P, "delta", (2,), synthesize=False, rtol=1e-4)
+    assert full.scaled_hinf == pytest.approx(2.0, rel=1e-3)
+    assert not res.certifies
+
+
+def test_synthesis_certifies_where_the_unstructured_small_gain_cannot():
+    """With a control on x1, feedback can shrink the loop gain below 1 after scaling (robust stability for every
+    |d_1|, |d_2| <= 1); the certificate is checked by sampling Delta."""
+    P = crossed_lags(a=3.0, b=0.5, control=True)
+    res = dscaling.min_scaled_gain(P, "delta", (1, 1))
+    assert res.certifies
+    B, C, _, Du = P.channel("delta")
+    rng = np.random.default_rng(1)
+    for d in rng.uniform(-1, 1, size=(200, 2)):
+        A = P.A + P.B_u @ res.K + B @ np.diag(d) @ (C + Du @ res.K)
+        assert np.linalg.eigvals(A).real.max() < 0
+
+
+def test_bad_input_names_the_problem():
+    P = crossed_lags()
+    with pytest.raises(ValueError, match="need a square channel of size 3"):
+        dscaling.min_scaled_gain(P, "delta", (1, 2))
+    with pytest.raises(ValueError, match="positive block sizes"):
+        dscaling.min_scaled_gain(P, "delta", (0, 2))
+    with pytest.raises(ValueError, match="give K only for analysis"):
+        dscaling.min_scaled_gain(P, "delta", (1, 1), K=np.zeros((1, 2)))
+    with pytest.raises(ValueError, match="K is 2x2, expected 1x2"):
+        dscaling.min_scaled_gain(P, "delta", (1, 1), synthesize=False, K=np.zeros((2, 2)))
