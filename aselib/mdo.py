@@ -634,14 +634,15 @@ def _kkt(prob, active_tol: float = 1e-5):
     bound (a unit column). Returns (|grad f + A lambda| / |grad f|, multipliers by name, active names).
     """
     driver = prob.driver
-    totals = driver._compute_totals(driver_scaling=True, return_format="array")
+    # public API: compute_totals' default 'of'/'wrt' are the driver's objective, constraints and design variables
+    totals = prob.compute_totals(driver_scaling=True, return_format="array")
     cons = driver.get_constraint_values(driver_scaling=True)
     dvs = driver.get_design_var_values(driver_scaling=True)
     n_dv = sum(np.size(v) for v in dvs.values())
     grad_f, jac = totals[0], totals[1:]
     columns, names = [], []
     row = 0
-    for name, meta in driver._cons.items():
+    for name, meta in prob.model.get_constraints().items():
         vals = np.atleast_1d(cons[name])
         equals, upper, lower = (_scaled_bound(meta, k) for k in ("equals", "upper", "lower"))
         for k, val in enumerate(vals):
@@ -657,7 +658,7 @@ def _kkt(prob, active_tol: float = 1e-5):
                 names.append(f"{name}[{k}] (lower)")
         row += vals.size
     col = 0
-    for name, meta in driver._designvars.items():
+    for name, meta in prob.model.get_design_vars().items():
         lo, hi = _scaled_bound(meta, "lower"), _scaled_bound(meta, "upper")
         for k, v in enumerate(np.atleast_1d(dvs[name])):
             unit = np.zeros(n_dv)
@@ -702,14 +703,14 @@ def optimise(cfg: MDOConfig, start: WingDesign | None = None, *, feasibility_tol
         raise MDOError(f"an aerostructural solve failed during the optimisation: {str(exc)[:300]}") from None
     history = _history_arrays(cfg, list(log))
     success = bool(failed.success)
-    scipy_result = getattr(wp.prob.driver, "_scipy_optimize_result", None)
+    scipy_result = getattr(wp.prob.driver, "_scipy_optimize_result", None)   # documented attribute of the driver
     message = str(scipy_result.message) if scipy_result is not None else ""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         wp.prob.run_model()
     state = collect_state(wp)
     cons = wp.prob.driver.get_constraint_values(driver_scaling=True)
-    viol = {k: _violation(m, cons[k]) for k, m in wp.prob.driver._cons.items()}
+    viol = {k: _violation(m, cons[k]) for k, m in wp.prob.model.get_constraints().items()}
     worst_name = max(viol, key=lambda k: float(np.max(viol[k])))
     worst = float(np.max(viol[worst_name]))
     kkt, lam, active = _kkt(wp.prob)
