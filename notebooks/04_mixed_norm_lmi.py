@@ -257,6 +257,14 @@ print("LFT small-gain route:", lft_message)
 # each accepted point verified by the scaled closed loop's H∞ norm).
 
 # %%
+NEUTRAL = 1e-4     # 1/s: a slowest pole this close to the axis is the neutral speed mode; its sign is solver noise
+
+
+def dense_worst_pole(K_physical, feedback="state", speeds=np.linspace(fit_speeds[0], fit_speeds[-1], 31)):
+    P_design = design_plant(V0)
+    return max(hd.closed_loop_poles(K_physical, P_design, design_plant(V), feedback).real.max() for V in speeds)
+
+
 try:
     scaled = dscaling.min_scaled_gain(robust_plant, "delta", lft.ranks, rtol=1e-2, solver=solver)
     scaled_message = (f"least scaled gain {scaled.scaled_hinf:.4g} (no verified solution at {scaled.lower:.4g}): "
@@ -264,6 +272,18 @@ try:
     out.result("mixnorm.lft.dscaled_gain", scaled.scaled_hinf, "-",
                note="least ||D^1/2 T D^-1/2||_inf of the LFT channel over block scalings and state-feedback gains "
                     "(small gain needs < 1)")
+    # what it does certify: |Delta| < 1/gamma, i.e. |dV| < 1/gamma (then |dV^2| < 1/gamma too)
+    reach = min(1.0, 1.0 / scaled.scaled_hinf)
+    certified = (V0 * (1 - speed_scale * reach), V0 * (1 + speed_scale * reach))
+    worst_certified = dense_worst_pole(family.physical_gain(scaled.K), speeds=np.linspace(*certified, 17))
+    on_real = ("slowest pole within 1e-4 1/s of the axis: the neutral speed mode" if abs(worst_certified) < NEUTRAL
+               else f"max Re(pole) = {worst_certified:.2g} 1/s")
+    scaled_message += (f"; it certifies the fitted model for |dV| < {reach:.3g}, {certified[0]:.1f}-{certified[1]:.1f} "
+                       f"m/s (its gain on the real models there: {on_real})")
+    out.result("mixnorm.lft.dscaled_certified_speed_min", certified[0], "m/s",
+               note="lower edge of the speed range certified by the scaled small gain (fitted model)")
+    out.result("mixnorm.lft.dscaled_certified_speed_max", certified[1], "m/s",
+               note="upper edge of the same range")
 except LmiError as exc:
     scaled_message = str(exc)
 print("D-scaled small gain:", scaled_message)
@@ -274,11 +294,6 @@ print("D-scaled small gain:", scaled_message)
 # ($\rho_\Delta$ in the design file); its gain is checked on the real models across the speed range.
 
 # %%
-def dense_worst_pole(K_physical, feedback="state", speeds=np.linspace(fit_speeds[0], fit_speeds[-1], 31)):
-    P_design = design_plant(V0)
-    return max(hd.closed_loop_poles(K_physical, P_design, design_plant(V), feedback).real.max() for V in speeds)
-
-
 i_nominal = int(np.argmin(np.abs(np.asarray(robust_vertex_speeds) - V0)))   # the LFT is centred there
 try:
     full_objective = nl.synthesize(
@@ -369,7 +384,6 @@ ax.set_title("Closed-loop stability, 66-96 m/s")
 ax.legend(fontsize=8, loc="center left")
 out.figure(fig, "stability_vs_speed", speed=dense, **{f"{TAG[n]}_{m}": np.array(v)
                                                       for n in max_re for m, v in max_re[n].items()})
-NEUTRAL = 1e-4     # 1/s: a slowest pole this close to the axis is the neutral speed mode; its sign is solver noise
 
 
 def slowest_pole(values):
@@ -538,7 +552,8 @@ out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our ma
 #   reproduces the fit exactly; but neither guaranteed robust route (small-gain LFT, unstructured or with block
 #   scalings, and the covering triangle) yields a trusted gain here, nor does the full slide-54 objective (table
 #   `routes`). The scalings lower the small-gain level from about 100 to about 2: closer, still no certificate
-#   (for complex $\delta$; a real-parameter multiplier could do better and was not tried).
+#   for the whole range (for complex $\delta$; a real-parameter multiplier could do better and was not tried), but
+#   a guaranteed one for about half of it, roughly 72-88 m/s, for the fitted model (`dscaled_certified_speed_*`).
 # * With the LMIs solved to their optimum (table `coordinates`: the H2 LMI now equals the Riccati optimum to
 #   1e-6), the nominal H2 design is fragile: stable from 66 to 80 m/s, its design speed, and unstable from 81 m/s
 #   up (poles up to +8 1/s at 96 m/s; figure `stability_vs_speed`), so at 96 m/s (slide 63's case) it diverges.
