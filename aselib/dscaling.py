@@ -9,9 +9,11 @@ scaled channel reads
 
     [[A_c X + X A_c' + B_d S B_d', (C_c X)'], [C_c X, -gamma^2 S]] < 0,   A_c X = A X + B_u W,  C_c X = C X + D_u W,
 
-linear in (X, W, S) for a fixed gamma, with the state-feedback gain K = W X^-1 (W = 0 for analysis). The least
-gamma is found by bisection; gamma < 1 certifies robust stability (for complex d_k too, so it is conservative for
-the real speed parameter). The channel must have no feedthrough from u_delta (the speed LFT has none).
+linear in (X, W, S) for a fixed gamma, with the state-feedback gain K = W X^-1 (W = 0 for analysis). The LMI is
+:class:`aselib.norm_lmi.ChannelSpec` with `scaling_blocks` (so it can be combined with H2 / generalised-H2 terms
+under one X); here the least gamma is found by bisection. gamma < 1 certifies robust stability (for complex d_k
+too, so it is conservative for the real speed parameter), and any gamma certifies |d_k| < 1/gamma. The channel
+must have no feedthrough from u_delta (the speed LFT has none).
 """
 from __future__ import annotations
 
@@ -19,114 +21,86 @@ import math
 from dataclasses import dataclass
 from typing import Sequence
 
-import cvxpy as cp
 import numpy as np
-import scipy.linalg
 
+from . import norm_lmi as nl
 from .generalized_plant import GeneralizedPlant
-from .lmi import DEFAULT_SOLVER, LmiError, LmiSolverFailure, solve_lmi, sym
-from .norm_lmi import _settings, hinf_norm
+from .lmi import DEFAULT_SOLVER, LmiError
 
 
 @dataclass
 class ScaledSmallGain:
-    """Least scaled gain found: `gamma` (verified, see :func:`scaled_gain`), its gain K (zeros for analysis), the
-    scaling D = S^-1, and `lower`, the largest gamma at which the LMIs had no trusted solution."""
+    """Least scaled gain found: `gamma` (the level of the accepted LMIs), `lower` (the largest level tried without
+    a verified solution), the gain K (zeros for analysis) and `scaled_hinf`, ||D^1/2 T D^-1/2||_inf of the closed
+    loop recomputed without LMIs for the solver's scaling."""
 
     gamma: float
     lower: float
     K: np.ndarray
-    D: np.ndarray
-    scaled_hinf: float             # ||D^1/2 T D^-1/2||_inf of the closed loop, recomputed without LMIs
+    scaled_hinf: float
 
     @property
     def certifies(self) -> bool:
-        """Whether robust stability is certified (scaled gain below 1)."""
+        """Whether robust stability is certified for every |d_k| <= 1 (scaled gain below 1)."""
         return self.scaled_hinf < 1.0
 
-
-def _channel(plant: GeneralizedPlant, channel: str, blocks: Sequence[int]):
-    B, C, D, Du = plant.channel(channel)
-    blocks = tuple(int(b) for b in blocks)
-    if not blocks or min(blocks) < 1:
-        raise ValueError(f"blocks must be positive block sizes, got {blocks!r}")
-    if B.shape[1] != C.shape[0] or sum(blocks) != B.shape[1]:
-        raise ValueError(f"channel {channel!r} is {C.shape[0]}x{B.shape[1]}; the blocks {blocks} need a square "
-                         f"channel of size {sum(blocks)}")
-    if np.any(D != 0):
-        raise ValueError(f"channel {channel!r}: the scaled small gain here needs no feedthrough from u_delta")
-    return B, C, Du, blocks
-
-
-def _feasible(plant, channel, blocks, gamma, synthesize, K, margin, solver, options):
-    B, C, Du, blocks = _channel(plant, channel, blocks)
-    n, nu = plant.n_states, plant.B_u.shape[1]
-    A = plant.A if K is None else plant.A + plant.B_u @ K
-    Cc = C if K is None else C + Du @ K
-    X = cp.Variable((n, n), symmetric=True)
-    S_blocks = [cp.Variable((b, b), symmetric=True) for b in blocks]
-    S = cp.bmat([[S_blocks[i] if i == j else np.zeros((blocks[i], blocks[j])) for j in range(len(blocks))]
-                 for i in range(len(blocks))])
-    W = cp.Variable((nu, n)) if synthesize else np.zeros((nu, n))
-    AX, CX = A @ X + plant.B_u @ W, Cc @ X + Du @ W
-    r = sum(blocks)
-    cons = [X >> margin * np.eye(n)] + [Sk >> margin * np.eye(Sk.shape[0]) for Sk in S_blocks]
-    cons.append(sym(cp.bmat([[AX + AX.T + B @ S @ B.T, CX.T], [CX, -gamma**2 * S]])) << -margin * np.eye(n + r))
-    problem = cp.Problem(cp.Minimize(0), cons)
-    try:
-        solve_lmi(problem, solver, **options)
-    except LmiError as exc:
-        return None, str(exc)
-    if synthesize:
-        Kc = np.linalg.solve(0.5 * (X.value + X.value.T), W.value.T).T          # K = W X^-1
-    else:
-        Kc = np.zeros((nu, n)) if K is None else np.asarray(K, dtype=float)
-    Sv = 0.5 * (S.value + S.value.T)
-    return (Kc, np.linalg.inv(Sv)), "solved"
+    @property
+    def reach(self) -> float:
+        """The uncertainty level certified: stability for every |d_k| < reach = min(1, 1/scaled gain)."""
+        return min(1.0, 1.0 / self.scaled_hinf)
 
 
 def min_scaled_gain(plant: GeneralizedPlant, channel: str, blocks: Sequence[int], *, synthesize: bool = True,
-                    K=None, upper: float = 1e4, rtol: float = 1e-3, margin: float = 1e-8,
-                    solver: str = DEFAULT_SOLVER, **solver_options) -> ScaledSmallGain:
-    """Least gamma with ||D^1/2 T D^-1/2||_inf < gamma over block scalings D (and state-feedback gains if
-    `synthesize`), by bisection on the LMI of the module docstring; each accepted point is verified by recomputing
-    the scaled closed loop's H-infinity norm without LMIs (it must not exceed gamma by more than `rtol`)."""
+                    K=None, upper: float = 1e4, rtol: float = 1e-3, solver: str = DEFAULT_SOLVER,
+                    **synthesis_options) -> ScaledSmallGain:
+    """Least gamma with ||D^1/2 T D^-1/2||_inf <= gamma over block scalings D (and state-feedback gains if
+    `synthesize`; else for the fixed gain K, zero by default), by bisection in log(gamma) on the LMI of the module
+    docstring (:class:`aselib.norm_lmi.ChannelSpec` with `scaling_blocks`). Every accepted level is verified by
+    :func:`aselib.norm_lmi.synthesize` (the scaled norm recomputed without LMIs)."""
     if not (math.isfinite(upper) and upper > 0 and 0 < rtol < 1):
         raise ValueError(f"need upper > 0 and 0 < rtol < 1, got upper={upper!r}, rtol={rtol!r}")
     if synthesize and K is not None:
         raise ValueError("give K only for analysis (synthesize=False)")
-    options = _settings(solver, solver_options)
-    B, C, Du, blocks = _channel(plant, channel, blocks)
-    if K is not None:
-        Kc = np.atleast_2d(np.asarray(K, dtype=float))
-        if Kc.shape != (plant.B_u.shape[1], plant.n_states):
-            raise ValueError(f"K is {Kc.shape[0]}x{Kc.shape[1]}, expected {plant.B_u.shape[1]}x{plant.n_states}")
-        K = Kc
+    blocks = tuple(int(b) for b in blocks)
+    if not blocks or min(blocks) < 1:
+        raise ValueError(f"blocks must be positive block sizes, got {blocks!r}")
+    nu, n = plant.B_u.shape[1], plant.n_states
+    if synthesize:
+        target = plant
+    else:
+        Kc = np.zeros((nu, n)) if K is None else np.atleast_2d(np.asarray(K, dtype=float))
+        if Kc.shape != (nu, n):
+            raise ValueError(f"K is {Kc.shape[0]}x{Kc.shape[1]}, expected {nu}x{n}")
+        target = _closed(plant, Kc)                      # no input left: the LMIs only find the scaling
     found = {}
 
     def accepted(gamma):
-        sol, why = _feasible(plant, channel, blocks, gamma, synthesize, K, margin, solver, options)
-        if sol is None:
-            return False, why
-        Kc, D = sol
-        A = plant.A + plant.B_u @ Kc
-        if np.max(np.linalg.eigvals(A).real) >= 0:
-            return False, "the gain does not stabilise the nominal loop"
-        half, inv_half = scipy.linalg.sqrtm(D).real, scipy.linalg.sqrtm(np.linalg.inv(D)).real
-        value = hinf_norm((A, B @ inv_half, half @ (C + Du @ Kc), np.zeros((C.shape[0], B.shape[1]))))
-        if value > gamma * (1 + rtol):
-            return False, f"scaled norm {value:.6g} exceeds gamma {gamma:.6g}: not trusted"
-        found[gamma] = (Kc, D, value)
-        return True, "verified"
+        spec = nl.ChannelSpec(channel, "hinf", weight=0.0, bound=gamma, scaling_blocks=blocks)
+        try:
+            d = nl.synthesize(target, [spec], solver=solver, **synthesis_options)
+        except LmiError:
+            return False
+        found[gamma] = d
+        return True
 
-    ok, why = accepted(upper)
-    if not ok:
-        raise LmiSolverFailure(f"scaled small gain: no verified solution at gamma = {upper:g} ({why})")
+    if not accepted(upper):
+        nl.synthesize(target, [nl.ChannelSpec(channel, "hinf", 0.0, upper, scaling_blocks=blocks)], solver=solver,
+                      **synthesis_options)           # raises the LMI error naming the reason
     g_hi, g_lo = upper, upper * 1e-6
-    if accepted(g_lo)[0]:
+    if accepted(g_lo):
         g_hi, g_lo = g_lo, 0.0
     while g_lo > 0 and g_hi / g_lo - 1 > rtol:          # bisection in log(gamma): relative accuracy rtol
         mid = math.sqrt(g_hi * g_lo)
-        g_hi, g_lo = (mid, g_lo) if accepted(mid)[0] else (g_hi, mid)
-    Kc, D, value = found[g_hi]
-    return ScaledSmallGain(g_hi, g_lo, Kc, D, value)
+        g_hi, g_lo = (mid, g_lo) if accepted(mid) else (g_hi, mid)
+    d = found[g_hi]
+    gain = d.K if synthesize else Kc
+    return ScaledSmallGain(g_hi, g_lo, gain, d.channels[f"{channel}:hinf"].achieved)
+
+
+def _closed(plant: GeneralizedPlant, K) -> GeneralizedPlant:
+    """The plant with u = K x closed and no input left (a zero column), for analysis by the synthesis LMIs."""
+    kw = {f: getattr(plant, f) for f in plant.__dataclass_fields__}
+    kw.update(A=plant.A + plant.B_u @ K, B_u=np.zeros((plant.n_states, 1)), u_names=None,
+              C_z={c: C + plant.D_zu[c] @ K for c, C in plant.C_z.items()},
+              D_zu={c: np.zeros((C.shape[0], 1)) for c, C in plant.C_z.items()})
+    return GeneralizedPlant(**kw)

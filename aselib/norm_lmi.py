@@ -177,6 +177,12 @@ class ChannelSpec:
 
     `vertices`: indices of the plants (polytope vertices) at which this term's LMIs are imposed, all of them by
     default; e.g. the uncertainty channel of slide 54, which is defined about the nominal plant only.
+
+    `scaling_blocks` (H-infinity only): the channel is an uncertainty channel u_delta -> y_delta closed by
+    Delta = blkdiag(d_1 I_r1, ...) and the LMI bounds the *scaled* norm ||D^1/2 T D^-1/2||_inf over block
+    scalings D that commute with Delta (:mod:`aselib.dscaling`); linear only for a fixed level, so `bound` is
+    required and `weight` must be 0. bound < 1 certifies robust stability for every |d_k| <= 1, and any bound
+    for |d_k| < 1/bound.
     """
 
     channel: str
@@ -184,6 +190,7 @@ class ChannelSpec:
     weight: float = 1.0
     bound: float | None = None
     vertices: tuple[int, ...] | None = None
+    scaling_blocks: tuple[int, ...] | None = None
 
     def __post_init__(self):
         if self.norm not in NORMS:
@@ -200,6 +207,15 @@ class ChannelSpec:
                 raise ValueError(f"channel {self.channel!r}: vertices must be distinct non-negative indices, "
                                  f"got {self.vertices!r}")
             object.__setattr__(self, "vertices", v)
+        if self.scaling_blocks is not None:
+            b = tuple(int(i) for i in self.scaling_blocks)
+            if not b or min(b) < 1:
+                raise ValueError(f"channel {self.channel!r}: scaling_blocks must be positive sizes, got "
+                                 f"{self.scaling_blocks!r}")
+            if self.norm != "hinf" or self.bound is None or self.weight != 0:
+                raise ValueError(f"channel {self.channel!r}: scaling_blocks need norm 'hinf', a fixed bound and "
+                                 f"weight 0 (the scaled LMI is linear only for a fixed level)")
+            object.__setattr__(self, "scaling_blocks", b)
 
     def at(self, k: int) -> bool:
         """Whether this term's LMIs are imposed at vertex k."""
@@ -275,6 +291,13 @@ def _check_specs(specs, plant: GeneralizedPlant, n_vertices: int = 1) -> list[Ch
     for s in specs:
         if s.channel not in plant.C_z:
             raise ValueError(f"spec names channel {s.channel!r}; the plant has {list(plant.C_z)}")
+        if s.scaling_blocks is not None:
+            B, C, D, _ = plant.channel(s.channel)
+            if B.shape[1] != C.shape[0] or sum(s.scaling_blocks) != B.shape[1]:
+                raise ValueError(f"{s.label}: the channel is {C.shape[0]}x{B.shape[1]}; scaling_blocks "
+                                 f"{s.scaling_blocks} need a square channel of size {sum(s.scaling_blocks)}")
+            if np.any(D != 0):
+                raise ValueError(f"{s.label}: scaling_blocks need no feedthrough from the channel's inputs")
         if s.vertices is not None and max(s.vertices) >= n_vertices:
             raise ValueError(f"{s.label}: vertex index {max(s.vertices)} but only {n_vertices} plant(s) given")
         if (s.channel, s.norm) in seen:
@@ -309,8 +332,13 @@ class _Design:
                 cons.append(self.M @ P0.C_y == P0.C_y @ X)
                 W = self.N @ P0.C_y
         self.X, self.W = X, W
-        self.t, self.labels, objective = {}, [], 0
+        self.t, self.labels, self.scalings, objective = {}, [], {}, 0
         for s in specs:
+            if s.scaling_blocks is not None:       # fixed level: no objective term, a scaling per vertex
+                for k, P in enumerate(plants):
+                    if s.at(k):
+                        self.scalings[(s.channel, k)] = self._scaled_lmi(P, s, X, W, margin, cons)
+                continue
             t = cp.Variable(name=f"t_{s.norm}_{s.channel}")
             self.t[(s.channel, s.norm)] = t
             objective = objective + s.weight * t
@@ -335,6 +363,20 @@ class _Design:
                     Q = t * np.eye(p)
                 cons.append(sym(cp.bmat([[X, CX.T], [CX, Q]])) >> margin * np.eye(n + p))
         self.problem = cp.Problem(cp.Minimize(objective), cons)
+
+    @staticmethod
+    def _scaled_lmi(P, s, X, W, margin, cons):
+        """[[A_c X + X A_c' + B S B', (C_c X)'], [C_c X, -bound^2 S]] < 0, S = blkdiag(S_k) > 0 (dscaling)."""
+        B, C, _, Du = P.channel(s.channel)
+        blocks = s.scaling_blocks
+        parts = [cp.Variable((b, b), symmetric=True) for b in blocks]
+        S = cp.bmat([[parts[i] if i == j else np.zeros((blocks[i], blocks[j])) for j in range(len(blocks))]
+                     for i in range(len(blocks))])
+        cons.extend(Sk >> margin * np.eye(Sk.shape[0]) for Sk in parts)
+        AX, CX = P.A @ X + P.B_u @ W, C @ X + Du @ W
+        n, r = P.n_states, sum(blocks)
+        cons.append(sym(cp.bmat([[AX + AX.T + B @ S @ B.T, CX.T], [CX, -s.bound**2 * S]])) << -margin * np.eye(n + r))
+        return S
 
     def gain(self, solver):
         if self.method == "fixed_x":
@@ -427,10 +469,15 @@ def synthesize(plant, specs, *, feedback: str = "state", method: str | None = No
     if worst_pole >= 0:
         raise LmiSolverFailure(f"{solver}: the LMI gain does not stabilise every vertex (max Re = {worst_pole:.3g})")
     for s in specs:
-        t = float(design.t[(s.channel, s.norm)].value)
-        bound = t if s.norm == "hinf" else math.sqrt(max(t, 0.0))
-        per_vertex = tuple(achieved_norm(P.closed_loop(K, s.channel, feedback), s.norm)
-                           for k, P in enumerate(plants) if s.at(k))
+        if s.scaling_blocks is not None:
+            t = bound = s.bound
+            per_vertex = tuple(_scaled_hinf(P.closed_loop(K, s.channel, feedback), design.scalings[(s.channel, k)])
+                               for k, P in enumerate(plants) if s.at(k))
+        else:
+            t = float(design.t[(s.channel, s.norm)].value)
+            bound = t if s.norm == "hinf" else math.sqrt(max(t, 0.0))
+            per_vertex = tuple(achieved_norm(P.closed_loop(K, s.channel, feedback), s.norm)
+                               for k, P in enumerate(plants) if s.at(k))
         res = ChannelResult(s.channel, s.norm, s.weight, t, bound, max(per_vertex), per_vertex)
         if res.achieved > bound * (1 + verify_rtol) + 1e-12:
             raise LmiSolverFailure(f"{solver}: {s.label}: achieved norm {res.achieved:.6g} exceeds the LMI bound "
@@ -440,6 +487,15 @@ def synthesize(plant, specs, *, feedback: str = "state", method: str | None = No
                          dict(plants[0].y_groups), _solver_time(design.problem))
 
 
+def _scaled_hinf(sys, S) -> float:
+    """||S^-1/2 T S^1/2||_inf (= ||D^1/2 T D^-1/2||_inf with D = S^-1) of a channel closed loop."""
+    S = 0.5 * (S.value + S.value.T)
+    w, V = np.linalg.eigh(S)
+    half, inv_half = (V * np.sqrt(w)) @ V.T, (V / np.sqrt(w)) @ V.T
+    A, B, C, D = _abcd(sys)
+    return hinf_norm((A, B @ half, inv_half @ C, inv_half @ D @ half))
+
+
 def _solver_time(problem) -> float | None:
     stats = problem.solver_stats
     return None if stats is None or stats.solve_time is None else float(stats.solve_time)
@@ -447,7 +503,7 @@ def _solver_time(problem) -> float | None:
 
 def _unbounded_hint(plants, specs, method, margin, X_fixed, x_max, solver, options) -> str:
     """After a solver failure with hard bounds: the LMI values reached without them (a bound near its limit?)."""
-    bounded = [s for s in specs if s.bound is not None]
+    bounded = [s for s in specs if s.bound is not None and s.scaling_blocks is None]
     if not bounded:
         return ""
     d = _Design(plants, specs, method, margin, X_fixed, x_max=x_max,
@@ -470,7 +526,7 @@ _STRUCTURE = {"state": "state-feedback", "joint": "output-feedback (M C_y = C_y 
 
 def _diagnose(plants, specs, method, margin, X_fixed, x_max, solver, options, exc) -> LmiInfeasible:
     """Name the LMIs behind an infeasibility: the bounds (tried one at a time) or the stabilisation itself."""
-    bounded = [s for s in specs if s.bound is not None]
+    bounded = [s for s in specs if s.bound is not None and s.scaling_blocks is None]
     structure = _STRUCTURE[method]
 
     def feasible(drop):

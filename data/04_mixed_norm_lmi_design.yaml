@@ -53,3 +53,5 @@ manoeuvre:
 gust:
   amplitude: {value: 5.0, unit: m/s, assumption: "not printed on slides 61-64; the talk's 5 m/s of slide 43"}
   start_time: {value: 0.5, unit: s, assumption: "the gust front reaches the wing 0.5 s into the 10 s window"}
+robust:
+  scaled_gain_level: {value: 2.2, unit: "-", assumption: "level of the scaled small-gain (H-infinity, block-scaled) constraint on the LFT channel in the guaranteed mixed design of notebook 04: the least achievable level is about 1.98 on this plant (notebook 04, table routes), so 1 (the whole slide-58 range) is out of reach; 2.2 leaves the H2/Hg terms some room and certifies |dV| < 1/2.2, i.e. 72.7-87.3 m/s at V0 = 80 m/s"}

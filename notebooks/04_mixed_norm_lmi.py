@@ -40,19 +40,20 @@
 #    three speeds the same LMIs are certified infeasible: the equality forces $X$ to leave the measured subspace
 #    invariant, and no modal quantity is measured. The mixed design is therefore state feedback $u = K x$ over the
 #    aircraft and weight states (a full-state estimate assumed; $K$ splits into $K_{fb}$, aircraft and error-weight
-#    states, and $K_{ff}$, reference-filter states). The figures carry three controllers: "H2" (state feedback,
-#    the Riccati optimum), "H2/Hg (robust)" (state feedback, three speeds) and "H2 (output feedback)" (the
-#    source's structure, nominal plant).
-# 2. *Robustness by vertices, not by the small-gain LFT channel.* The LFT of slide 58 is built and checked
+#    states, and $K_{ff}$, reference-filter states). The figures carry four controllers: "H2" (state feedback,
+#    the Riccati optimum), "H2/Hg (robust)" and "H2/Hg/Hinf (guaranteed)" (state feedback, see 2.) and
+#    "H2 (output feedback)" (the source's structure, nominal plant).
+# 2. *Robustness by vertices, or guaranteed on part of the range only.* The LFT of slide 58 is built and checked
 #    (reconstruction exact to rounding), but no LMI design with $\|T_{y_\Delta u_\Delta}\|_\infty < 1$ is
 #    obtained: its minimum is about 100, so the small-gain theorem (unstructured $\Delta$) certifies nothing, and
 #    with block scalings that respect the repeated-scalar structure the least scaled gain is still about 2; the covering-triangle polytope (vertices $(\delta_V, \delta_V^2)$ = (±1, 1), (0, −1)) gives no trusted
 #    gain either, and the full slide-54 objective with its H∞ term is solved but its gain is unstable between the
-#    vertices (messages tabled below). The "H2/H∞" controller of the figures is therefore the mixed H2 (tracking)
-#    + Hg (stress) design imposed with one Lyapunov matrix at the fitted plants of 66, 80 and 96 m/s — a robust
-#    *multi-model* design, not guaranteed between the vertices — and its stability is then checked densely on the
-#    real models. The legend reads "H2/Hg (robust)"; the H∞ norm of the uncertainty channel is reported for each
-#    controller.
+#    vertices (messages tabled below). The figures therefore carry two counterparts of the slides' "H2/H∞": the
+#    mixed H2 (tracking) + Hg (stress) design imposed with one Lyapunov matrix at the fitted plants of 66, 80 and
+#    96 m/s — a robust *multi-model* design, not guaranteed between the vertices, its stability checked densely on
+#    the real models ("H2/Hg (robust)") — and the nominal H2 + Hg design with the block-scaled H∞ bound 2.2 on the
+#    uncertainty channel, guaranteed for about 72-88 m/s ("H2/Hg/Hinf (guaranteed)"). The H∞ norm of the
+#    uncertainty channel is reported for each controller.
 # 3. *Figures of slide 60/62/64 "Max. Stress vs span position"*: the spanwise maximum over time of the bending
 #    stress at the spar tube's outer fibre, recovered from the modal coordinates by the mode-displacement method
 #    (the model's own root-stress output at the root).
@@ -104,6 +105,7 @@ fit_speeds = np.linspace(cfg.si("flight.fit_speed_min"), cfg.si("flight.fit_spee
 h_cmd = cfg.si("manoeuvre.altitude_command")
 gust_amp = cfg.si("gust.amplitude")
 gust_t0 = cfg.si("gust.start_time")
+scaled_level = cfg.si("robust.scaled_gain_level")
 weights
 
 # %%
@@ -273,7 +275,7 @@ try:
                note="least ||D^1/2 T D^-1/2||_inf of the LFT channel over block scalings and state-feedback gains "
                     "(small gain needs < 1)")
     # what it does certify: |Delta| < 1/gamma, i.e. |dV| < 1/gamma (then |dV^2| < 1/gamma too)
-    reach = min(1.0, 1.0 / scaled.scaled_hinf)
+    reach = scaled.reach
     certified = (V0 * (1 - speed_scale * reach), V0 * (1 + speed_scale * reach))
     worst_certified = dense_worst_pole(family.physical_gain(scaled.K), speeds=np.linspace(*certified, 17))
     on_real = ("slowest pole within 1e-4 1/s of the axis: the neutral speed mode" if abs(worst_certified) < NEUTRAL
@@ -308,6 +310,27 @@ try:
 except LmiError as exc:
     full_objective_message = str(exc)
 print("slide-54 objective with the H-infinity term:", full_objective_message)
+# %% [markdown]
+# **A guaranteed design on part of the range.** The scaled small gain can carry the H2/Hg terms under one $X$
+# (`ChannelSpec(..., scaling_blocks=...)`): the nominal H2 + Hg objective with $\|D^{1/2} T D^{-1/2}\|_\infty \le$
+# the design file's level (2.2, above the least achievable ≈ 1.98) certifies robust stability of the *fitted* model
+# for $|\delta_V| < 1/2.2$: the "H2/Hg/H∞ (guaranteed)" controller, the closest to the source's structure that this
+# plant allows.
+
+# %%
+guaranteed_specs = mixed_specs + [nl.ChannelSpec("delta", "hinf", 0.0, scaled_level, scaling_blocks=lft.ranks)]
+t0 = time.perf_counter()
+guaranteed_design = nl.synthesize(robust_plant, guaranteed_specs, solver=solver, accept_inaccurate=True)
+t_guaranteed = time.perf_counter() - t0
+g_reach = min(1.0, 1.0 / guaranteed_design.channels["delta:hinf"].achieved)
+guaranteed_range = (V0 * (1 - speed_scale * g_reach), V0 * (1 + speed_scale * g_reach))
+guaranteed_message = (f"solved ({guaranteed_design.solution.status}): scaled gain "
+                      f"{guaranteed_design.channels['delta:hinf'].achieved:.4g} <= {scaled_level:g}, certifies "
+                      f"{guaranteed_range[0]:.1f}-{guaranteed_range[1]:.1f} m/s for the fitted model")
+print("guaranteed mixed design:", guaranteed_message)
+out.result("mixnorm.guaranteed.certified_speed_min", guaranteed_range[0], "m/s",
+           note="lower edge of the speed range certified by the guaranteed design's scaled small gain (fitted model)")
+out.result("mixnorm.guaranteed.certified_speed_max", guaranteed_range[1], "m/s", note="upper edge")
 out.table("routes", ["route", "outcome"],
           [["static output feedback, M C_y = C_y X (slides 56-57), H2 tracking, nominal plant", output_feedback_message],
            ["static output feedback, mixed H2 + Hg at 66, 80, 96 m/s", of_mixed_message],
@@ -315,7 +338,9 @@ out.table("routes", ["route", "outcome"],
            ["LFT channel, min ||T_ydelta,udelta||_inf (small gain needs < 1)", lft_message],
            ["LFT channel with block scalings D = blkdiag(D1, D2) (repeated scalars dV, dV^2)", scaled_message],
            [f"slide-54 objective: rho_delta = {weights.rho_uncertainty:g} on gamma_delta (nominal) + H2 + Hg "
-            "(66, 80, 96 m/s)", full_objective_message]],
+            "(66, 80, 96 m/s)", full_objective_message],
+           [f"H2 + Hg (nominal) with the scaled small gain <= {scaled_level:g} (the 'guaranteed' controller)",
+            guaranteed_message]],
           caption="The source's output feedback, the guaranteed robust routes and the full slide-54 objective on "
                   "the HALE plant")
 def delta_hinf(design):
@@ -325,13 +350,15 @@ def delta_hinf(design):
 
 
 delta_norm = {name: delta_hinf(d) for name, d in
-              (("H2", h2_design), ("H2/Hg (robust)", mixed_design), ("H2 (output feedback)", of_design))}
+              (("H2", h2_design), ("H2/Hg (robust)", mixed_design), ("H2 (output feedback)", of_design),
+               ("H2/Hg/Hinf (guaranteed)", guaranteed_design))}
 print("||T_ydelta,udelta||_inf of the controllers:", delta_norm)
 
 # %%
-designs = {"H2": h2_design, "H2/Hg (robust)": mixed_design, "H2 (output feedback)": of_design}
-TAG = {"H2": "h2", "H2/Hg (robust)": "mixed", "H2 (output feedback)": "h2_of"}
-COLOR = {"H2": "C0", "H2/Hg (robust)": "C3", "H2 (output feedback)": "C2"}
+designs = {"H2": h2_design, "H2/Hg (robust)": mixed_design, "H2 (output feedback)": of_design,
+           "H2/Hg/Hinf (guaranteed)": guaranteed_design}
+TAG = {"H2": "h2", "H2/Hg (robust)": "mixed", "H2 (output feedback)": "h2_of", "H2/Hg/Hinf (guaranteed)": "guaranteed"}
+COLOR = {"H2": "C0", "H2/Hg (robust)": "C3", "H2 (output feedback)": "C2", "H2/Hg/Hinf (guaranteed)": "C1"}
 FEEDBACK = {name: d.feedback for name, d in designs.items()}
 # state feedback: the gain on the physical states; output feedback: u = K y needs no conversion
 K = {name: family.physical_gain(d.K) if d.feedback == "state" else d.K for name, d in designs.items()}
@@ -339,13 +366,14 @@ P0 = design_plant(V0)
 rows = []
 for name, d in designs.items():
     for key, res in d.channels.items():
-        rows.append([name, key, "nominal" if len(res.achieved_per_vertex) == 1 else
+        # the only designed delta:hinf term is the guaranteed design's, and it bounds the *scaled* norm
+        rows.append([name, key + (" (scaled)" if key == "delta:hinf" else ""), "nominal" if len(res.achieved_per_vertex) == 1 else
                      ", ".join(f"{v:g}" for v in robust_vertex_speeds) + " m/s", res.bound, res.achieved, res.gap])
     for ch, norm in (("tracking", "h2"), ("stress", "hg")):
         if f"{ch}:{norm}" not in d.channels:
             rows.append([name, f"{ch}:{norm}", "nominal (not designed)", None,
                          nl.achieved_norm(plant_V0.closed_loop(d.K, ch, d.feedback), norm), None])
-    rows.append([name, "delta:hinf", "LFT channel (not designed)", None,
+    rows.append([name, "delta:hinf", "LFT channel, unscaled" + ("" if "delta:hinf" in d.channels else " (not designed)"), None,
                  "unstable at the fitted nominal" if delta_norm[name] is None else delta_norm[name], None])
 rows.append(["LQR (Riccati)", "tracking:h2", "nominal", None, riccati.level, None])
 out.table("norms", ["controller", "channel:norm", "plants", "LMI bound", "achieved (closed loop)",
@@ -353,7 +381,7 @@ out.table("norms", ["controller", "channel:norm", "plants", "LMI bound", "achiev
           caption="Each norm recomputed from the closed loop (Gramians, python-control H-inf) against its LMI bound")
 for name, d in designs.items():
     for key, res in d.channels.items():
-        tag = key.replace(":", "_")
+        tag = key.replace(":", "_") + ("_scaled" if key == "delta:hinf" else "")
         out.result(f"mixnorm.{TAG[name]}.{tag}.bound", res.bound, "-", note="LMI bound on the norm (worst vertex)")
         out.result(f"mixnorm.{TAG[name]}.{tag}.achieved", res.achieved, "-", note="recomputed from the closed loop")
 out.result("mixnorm.h2.tracking_h2.riccati_optimum", riccati.level, "-", note="LQR Riccati optimum, independent")
@@ -458,8 +486,8 @@ def case_figure(kind, V):
     axes[1, 1].set_xlabel("Span position y/(b/2)")
     axes[1, 1].set_ylim(bottom=0)
     if diverging:
-        axes[1, 0].text(0.03, 0.05, f"{', '.join(diverging)}: unstable at {V:g} m/s\n(diverges; not plotted)",
-                        transform=axes[1, 0].transAxes, fontsize=8, color=COLOR[diverging[0]])
+        axes[1, 0].text(0.03, 0.97, f"{', '.join(diverging)}: unstable at {V:g} m/s\n(diverges; not plotted)",
+                        transform=axes[1, 0].transAxes, fontsize=8, va="top", color=COLOR[diverging[0]])
     axes[0, 0].legend(fontsize=8)
     what = "Altitude manoeuvre" if kind == "maneuver" else f"1-cos gust, L_g = {gust_length:g} m"
     fig.suptitle(f"{what}, V = {V:g} m/s (full model)")
@@ -474,13 +502,13 @@ for kind, V, _, _ in cases:
 # %% [markdown]
 # ## Peak values against the slides' axis ranges (figure-level comparison)
 # Each slide's axis range bounds the plotted curves of its two controllers (H2 and H2/H∞); our value is the
-# envelope over our two counterparts, "H2" and "H2/Hg (robust)" (the output-feedback curve is ours, not the
-# slides'). Status rule: an axis limit is not a computed value, and the source's weights, command and gust
+# envelope over our counterparts, "H2", "H2/Hg (robust)" and "H2/Hg/Hinf (guaranteed)", where each is stable (the
+# output-feedback curve is ours, not the slides'). Status rule: an axis limit is not a computed value, and the source's weights, command and gust
 # amplitude are unknown, so nothing is `reproduced`: inside the slide's axis range → `not-reproducible` (consistent
 # with the figure, nothing more can be said); outside it → `differs` (the reason in the note).
 
 # %%
-SLIDE_CONTROLLERS = ("H2", "H2/Hg (robust)")
+SLIDE_CONTROLLERS = ("H2", "H2/Hg (robust)", "H2/Hg/Hinf (guaranteed)")
 
 
 def envelope(kind, V, quantity):
@@ -508,7 +536,7 @@ for e in paper:
     a_hi = e.value if which == "axis_max" else (other if other is not None else np.inf)
     inside = a_lo <= lo and hi <= a_hi
     unstable = [n for n in SLIDE_CONTROLLERS if not stable_at(n, V)]
-    note = (f"figure-level: our {'minimum' if which == 'axis_min' else 'maximum'} over H2 and H2/Hg "
+    note = (f"figure-level: our {'minimum' if which == 'axis_min' else 'maximum'} over H2, H2/Hg and H2/Hg/Hinf "
             f"{value:.4g} {e.unit}; range of our curves [{lo:.4g}, {hi:.4g}], slide axis "
             f"[{a_lo:.4g}, {a_hi:.4g}]; ")
     for n in [n for n in SLIDE_CONTROLLERS if stable_at(n, V)]:
@@ -538,13 +566,14 @@ for name in K:
         out.result(f"mixnorm.{kind}_{V:g}.{tag}.peak_abs_root_moment_increment",
                    float(np.abs(r["root_bending_moment"]).max()), "N m", note="")
 for kind, V, _, _ in cases:
-    if not (stable_at("H2", V) and stable_at("H2/Hg (robust)", V)):
-        continue
-    peak = {n: responses[(kind, V, n)]["max_stress"].max() for n in K}
-    out.result(f"mixnorm.{kind}_{V:g}.max_stress_mixed_over_h2", peak["H2/Hg (robust)"] / peak["H2"], "-",
-               note="ratio of the spanwise-maximum stress peaks, mixed / H2 (where both are stable)")
+    for name in ("H2/Hg (robust)", "H2/Hg/Hinf (guaranteed)"):
+        if not (stable_at("H2", V) and stable_at(name, V)):
+            continue
+        ratio = responses[(kind, V, name)]["max_stress"].max() / responses[(kind, V, "H2")]["max_stress"].max()
+        out.result(f"mixnorm.{kind}_{V:g}.max_stress_{TAG[name]}_over_h2", ratio, "-",
+                   note=f"ratio of the spanwise-maximum stress peaks, {name} / H2 (where both are stable)")
 out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our max", "status"], peak_rows,
-          caption="Envelope of the H2 and H2/Hg responses vs the slides' printed axis limits (figure-level)")
+          caption="Envelope of the H2, H2/Hg and H2/Hg/Hinf responses vs the slides' printed axis limits (figure-level)")
 
 # %% [markdown]
 # ## What the figures show
@@ -563,12 +592,16 @@ out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our ma
 #   diverge anywhere from 66 to 96 m/s on either model, but both leave the speed mode (no throttle) neutral: their
 #   slowest poles lie within 1e-4 1/s of the axis (about -5e-5 and -1e-5 1/s in the run shown; the mixed design's
 #   sign at 96 m/s changed between solves), saved as 0 in `max_real_pole_66_96`.
-# * The slides' qualitative claim, lower stresses with the mixed controller, is **not reproduced** with our weights:
-#   the mixed design's stress peaks are above the H2 design's where both are stable (80 m/s manoeuvre, 80 and
-#   68 m/s gusts; ratios `max_stress_mixed_over_h2`), and the output-feedback H2 design has the lowest stresses of
-#   the three there. The mixed design's common Lyapunov matrix over three speeds dominates it: its response hardly
-#   changes with rho_t from 10 to 300 (tried; the design file says so), and it reaches only about 78 of the
-#   100 m command at 80 m/s in 40 s.
+# * The slides' qualitative claim, lower stresses with the mixed controller than with H2, holds for the guaranteed
+#   H2/Hg/H∞ design (the source's structure: H2 tracking, Hg stress and an H∞ bound on the uncertainty channel, here
+#   block-scaled) at 80 m/s: its stress peaks are about 0.55 of H2's in the manoeuvre and 0.86 in the gust (0.99
+#   in the 68 m/s gust), at the price of a slower climb (about 68 of the 100 m in 40 s) — the trade of slides 59-62. It is certified for
+#   72-88 m/s only (fitted model) and on the real models it loses stability, slowly (+1.4e-3 1/s at 96 m/s), above
+#   about 89 m/s, so slide 63's 96 m/s case is out of its reach. The multi-vertex H2/Hg design, stable to 96 m/s,
+#   does **not** show the claim with our weights: its stress peaks are above H2's at 80 and 68 m/s (ratios
+#   `max_stress_*_over_h2`); its common Lyapunov matrix over three speeds dominates it (its response hardly changes
+#   with rho_t from 10 to 300, tried), and it reaches about 78 of the 100 m at 80 m/s in 40 s. The
+#   output-feedback H2 design has lower stresses than H2 as well.
 # * The LMI bounds of the mixed and output-feedback designs are far above the achieved norms (one Lyapunov matrix
 #   for two channels and three vertices; the structure M C_y = C_y X): every bound holds (verified), but it is a
 #   loose certificate, as the library's notes predicted.
@@ -585,7 +618,7 @@ out.result("mixnorm.maneuver.duration", maneuver_duration, "s")
 out.result("mixnorm.gust.duration", gust_duration, "s")
 # Wall times vary from run to run: printed, not saved (benchmarks/04_norm_lmi.py measures them).
 print(f"synthesis wall time with {solver}: H2 {t_h2:.2f} s, mixed (3 vertices) {t_mixed:.2f} s, "
-      f"output feedback {t_of:.2f} s")
+      f"output feedback {t_of:.2f} s, guaranteed {t_guaranteed:.2f} s")
 print(f"notebook compute time so far {time.perf_counter() - t_start:.1f} s")
 
 # %%

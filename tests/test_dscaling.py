@@ -24,7 +24,7 @@ def test_scaled_gain_of_crossed_lags_is_the_geometric_mean():
     assert unstructured == pytest.approx(8.0, rel=1e-6)
     res = dscaling.min_scaled_gain(P, "delta", (1, 1), synthesize=False, rtol=1e-4)
     assert res.scaled_hinf == pytest.approx(2.0, rel=1e-3)
-    assert res.lower <= res.gamma and res.scaled_hinf <= res.gamma * (1 + 1e-4)   # verified to rtol
+    assert res.lower <= res.gamma and res.scaled_hinf <= res.gamma * (1 + 1e-3)   # synthesize verifies to 1e-3
     # a repeated scalar (one full 2x2 block) allows any D > 0: the same optimum here (the spectral radius at w = 0)
     full = dscaling.min_scaled_gain(P, "delta", (2,), synthesize=False, rtol=1e-4)
     assert full.scaled_hinf == pytest.approx(2.0, rel=1e-3)
@@ -54,3 +54,25 @@ def test_bad_input_names_the_problem():
         dscaling.min_scaled_gain(P, "delta", (1, 1), K=np.zeros((1, 2)))
     with pytest.raises(ValueError, match="K is 2x2, expected 1x2"):
         dscaling.min_scaled_gain(P, "delta", (1, 1), synthesize=False, K=np.zeros((2, 2)))
+
+
+def test_scaled_constraint_combines_with_an_h2_term_under_one_lyapunov_matrix():
+    """ChannelSpec(scaling_blocks=...) next to an H2 term: the H2 optimum rises as the scaled level is tightened,
+    and the scaled level holds (verified inside synthesize)."""
+    P = crossed_lags(a=3.0, b=0.5, control=True)
+    Q = GeneralizedPlant(P.A, np.hstack([P.B_w, np.eye(2)]), P.B_u,
+                         {"delta": P.C_z["delta"], "perf": np.vstack([np.eye(2), np.zeros((1, 2))])},
+                         D_zu={"delta": np.zeros((2, 1)), "perf": np.array([[0.0], [0.0], [0.1]])},
+                         channel_inputs={"delta": (0, 1), "perf": (2, 3)})
+    free = nl.synthesize(Q, [nl.ChannelSpec("perf", "h2")]).channels["perf:h2"]
+    levels = []
+    for gamma in (0.99, 0.8):
+        d = nl.synthesize(Q, [nl.ChannelSpec("perf", "h2"),
+                              nl.ChannelSpec("delta", "hinf", 0.0, gamma, scaling_blocks=(1, 1))])
+        assert d.channels["delta:hinf"].achieved <= gamma * (1 + 1e-3)
+        levels.append(d.channels["perf:h2"].bound)
+    assert free.bound <= levels[0] * (1 + 1e-6) <= levels[1] * (1 + 1e-6)
+    with pytest.raises(ValueError, match="fixed bound and weight 0"):
+        nl.ChannelSpec("delta", "hinf", 1.0, 0.9, scaling_blocks=(1, 1))
+    with pytest.raises(ValueError, match="need a square channel of size 3"):
+        nl.synthesize(Q, [nl.ChannelSpec("delta", "hinf", 0.0, 0.9, scaling_blocks=(1, 2))])

@@ -181,3 +181,16 @@ def test_bad_weights_and_gains_raise(weights, build):
 def test_bad_speed_range_inputs_raise():
     with pytest.raises(ValueError, match="V0 and scale must be positive"):
         speed_lft.normalized_speed(80.0, -80.0)
+
+
+def test_guaranteed_design_certifies_the_fitted_model_where_its_scaled_gain_says(family, weights):
+    """H2 + Hg with the block-scaled small gain <= 2.2 on the LFT channel (notebook 04's guaranteed controller):
+    the fitted model must be stable for every |dV| < 1/gamma (sampled densely), the certificate's claim."""
+    robust = speed_lft.add_uncertainty_channel(family.nominal, family.lft)
+    spec = nl.ChannelSpec("delta", "hinf", 0.0, 2.2, scaling_blocks=family.lft.ranks)
+    d = nl.synthesize(robust, hd.mixed_specs(weights) + [spec], accept_inaccurate=True)
+    gamma = d.channels["delta:hinf"].achieved
+    assert gamma <= 2.2 * (1 + 1e-3)
+    for dv in np.linspace(-1, 1, 41) / gamma * (1 - 1e-6):
+        P = family.lft_plant(V0 * (1 + 0.2 * dv))
+        assert np.linalg.eigvals(P.A + P.B_u @ d.K).real.max() < 0
