@@ -154,6 +154,13 @@ class SpeedFamily:
         """The plant at the covering triangle's vertices (dV, dV^2) = (-1, 1), (1, 1), (0, -1)."""
         return speed_lft.polytope_plants(self.nominal, self.fit_A.terms, self.fit_B_u.terms, self.fit_B_w.terms)
 
+    def polygon_plants(self, V_min: float, V_max: float, n_tangents: int = 4) -> list:
+        """The fitted plant at the vertices of the polygon covering (dV, dV^2) for V_min <= V <= V_max
+        (:func:`aselib.speed_lft.covering_polygon`): LMIs at these vertices hold for every speed between."""
+        lo, hi = (float(speed_lft.normalized_speed(V, self.V0, self.scale)) for V in (V_min, V_max))
+        return speed_lft.polytope_plants(self.nominal, self.fit_A.terms, self.fit_B_u.terms, self.fit_B_w.terms,
+                                         speed_lft.covering_polygon(lo, hi, n_tangents))
+
     def relative_misfit(self, plant: GeneralizedPlant, V: float) -> float:
         """max |[A B_u B_w]_fit(V) - [A B_u B_w]_plant| / max |[A B_u B_w]_plant| for a plant at V in the family's
         coordinates (see :meth:`to_coordinates`)."""

@@ -14,6 +14,8 @@ guarantees robust stability by the small-gain theorem. (The slide factors each t
 Polytopic alternative (notes 04): for |dV| <= 1 the point (dV, dV^2) lies in the triangle with vertices
 (-1, 1), (1, 1), (0, -1) (its sides through (0, -1) are the parabola's tangents at dV = +-1), so LMIs imposed with
 one Lyapunov matrix at A0 -+ A1 + A2 and A0 - A2 hold for every speed of the range: guaranteed, conservative.
+:func:`covering_polygon` generalises it to any interval [lo, hi] and more tangents (a tighter polygon: the
+parabola is convex, so it lies above its tangents and below the chord from lo to hi).
 """
 from __future__ import annotations
 
@@ -131,20 +133,36 @@ def speed_lft(A_terms, B_terms=None, Bw_terms=None, rtol: float = 1e-12) -> Spee
                     (ranks[0], ranks[1]))
 
 
-def triangle_vertices(terms) -> list[np.ndarray]:
-    """M0 + M1 d + M2 e at the three vertices (d, e) of the covering triangle of (dV, dV^2)."""
+def covering_polygon(lo: float = -1.0, hi: float = 1.0, n_tangents: int = 2) -> np.ndarray:
+    """Vertices (d, e) of a polygon containing {(d, d^2): lo <= d <= hi}: the chord from (lo, lo^2) to (hi, hi^2)
+    and the tangents at `n_tangents` equally spaced points from lo to hi (consecutive tangents at a, b meet at
+    ((a + b)/2, a b)). n_tangents = 2 on [-1, 1] is :data:`COVERING_TRIANGLE`."""
+    if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+        raise ValueError(f"covering polygon needs finite lo < hi, got [{lo}, {hi}]")
+    if int(n_tangents) < 2:
+        raise ValueError(f"covering polygon needs at least 2 tangents, got {n_tangents!r}")
+    t = np.linspace(lo, hi, int(n_tangents))
+    inner = [((a + b) / 2, a * b) for a, b in zip(t[:-1], t[1:])]
+    return np.array([(lo, lo**2)] + inner + [(hi, hi**2)])
+
+
+def triangle_vertices(terms, vertices=COVERING_TRIANGLE) -> list[np.ndarray]:
+    """M0 + M1 d + M2 e at the vertices (d, e) of a polygon covering (dV, dV^2) (default: the triangle)."""
     M0, M1, M2 = (np.asarray(t, dtype=float) for t in terms)
-    return [M0 + d * M1 + e * M2 for d, e in COVERING_TRIANGLE]
+    return [M0 + d * M1 + e * M2 for d, e in np.asarray(vertices, dtype=float)]
 
 
-def polytope_plants(plant: GeneralizedPlant, A_terms, B_u_terms=None, B_w_terms=None) -> list[GeneralizedPlant]:
-    """The plant at the three vertices of the covering triangle, for :func:`aselib.norm_lmi.synthesize`.
+def polytope_plants(plant: GeneralizedPlant, A_terms, B_u_terms=None, B_w_terms=None,
+                    vertices=COVERING_TRIANGLE) -> list[GeneralizedPlant]:
+    """The plant at the vertices of a covering polygon (default: the triangle), for
+    :func:`aselib.norm_lmi.synthesize`.
 
     The terms replace plant.A (and B_u, B_w); the plant's own A, B_u, B_w are ignored where terms are given.
     """
-    As = triangle_vertices(A_terms)
-    Bs = triangle_vertices(B_u_terms) if B_u_terms is not None else [None] * 3
-    Ws = triangle_vertices(B_w_terms) if B_w_terms is not None else [None] * 3
+    As = triangle_vertices(A_terms, vertices)
+    none = [None] * len(As)
+    Bs = triangle_vertices(B_u_terms, vertices) if B_u_terms is not None else none
+    Ws = triangle_vertices(B_w_terms, vertices) if B_w_terms is not None else none
     return [plant.with_A(A, B, W) for A, B, W in zip(As, Bs, Ws)]
 
 

@@ -46,9 +46,15 @@
 # 2. *Robustness by vertices, or guaranteed on part of the range only.* The LFT of slide 58 is built and checked
 #    (reconstruction exact to rounding), but no LMI design with $\|T_{y_\Delta u_\Delta}\|_\infty < 1$ is
 #    obtained: its minimum is about 100, so the small-gain theorem (unstructured $\Delta$) certifies nothing, and
-#    with block scalings that respect the repeated-scalar structure the least scaled gain is still about 2; the covering-triangle polytope (vertices $(\delta_V, \delta_V^2)$ = (±1, 1), (0, −1)) gives no trusted
-#    gain either, and the full slide-54 objective with its H∞ term is solved but its gain is unstable between the
-#    vertices (messages tabled below). The figures therefore carry two counterparts of the slides' "H2/H∞": the
+#    with block scalings that respect the repeated-scalar structure the least scaled gain is still about 2. The
+#    polytopic route (LMIs at the vertices of a polygon covering the curve $(\delta_V, \delta_V^2)$, one Lyapunov
+#    matrix) is *certified infeasible* over the fitted range with 4 tangents (with 3 the solver answered
+#    "infeasible" or "inaccurate" depending on round-off): no state feedback with one quadratic Lyapunov function
+#    stabilises that polygon. (The polygon contains the speed curve, so this does not prove that the curve itself
+#    admits no such design; a tighter polygon, 6 tangents, is infeasible too.) Both guaranteed routes agree on
+#    about 72-88 m/s (block-scaled small gain; the polygon over that range is feasible, an independent check).
+#    The full slide-54 objective with its H∞ term is solved but its gain is unstable between the vertices
+#    (messages tabled below). The figures therefore carry two counterparts of the slides' "H2/H∞": the
 #    mixed H2 (tracking) + Hg (stress) design imposed with one Lyapunov matrix at the fitted plants of 66, 80 and
 #    96 m/s — a robust *multi-model* design, not guaranteed between the vertices, its stability checked densely on
 #    the real models ("H2/Hg (robust)") — and the nominal H2 + Hg design with the block-scaled H∞ bound 2.2 on the
@@ -69,6 +75,7 @@ gust_duration = 10.0               # [s] (slides 61, 62, 64 time axes)
 maneuver_dt = 0.02                 # output step of the manoeuvre simulation [s]
 gust_dt = 0.005                    # output step of the gust simulation [s]
 robust_vertex_speeds = [66.0, 80.0, 96.0]   # speeds whose fitted plants carry the mixed LMIs [m/s]
+polygon_tangents = 4               # tangents of the polygon covering (dV, dV^2) in the polytopic routes
 dense_speeds_n = 31                # speeds 66..96 m/s of the dense stability check
 solver = "CLARABEL"                # LMI solver (SCS: the benchmark's cross-check)
 riccati_coordinates = True         # condition the LMIs in the H2 optimum's Gramian coordinates (False: balancing only)
@@ -215,8 +222,8 @@ print("static output feedback (M C_y = C_y X):", output_feedback_message)
 # * **H2/Hg (robust)**: $\rho_t\,\alpha_{H2}^{tracking} + \rho_s\,\alpha_{Hg}^{stress}$ with both LMIs imposed at the
 #   fitted plants of 66, 80 and 96 m/s with one Lyapunov matrix; the stress channel ($z_{flexible}$) sees the
 #   references and the gust.
-# Then the two routes to a *guaranteed* robust design, both negative here: the covering triangle, and the LFT
-# uncertainty channel of slide 54 with its H∞ norm minimised (small gain needs < 1).
+# Then the routes to a *guaranteed* robust design: the LFT uncertainty channel of slide 54 with its H∞ norm
+# minimised (small gain needs < 1), unscaled and block-scaled, and the polytope covering the speed curve.
 
 # %%
 t0 = time.perf_counter()
@@ -234,12 +241,6 @@ try:
 except LmiError as exc:
     of_mixed_message = str(exc)
 print("mixed objective by output feedback:", of_mixed_message)
-try:
-    nl.synthesize(family.triangle_plants(), [nl.ChannelSpec("tracking", "h2")], solver=solver)
-    triangle_message = "feasible"
-except LmiError as exc:
-    triangle_message = str(exc)
-print("covering triangle:", triangle_message)
 
 # %%
 robust_plant = speed_lft.add_uncertainty_channel(nominal, lft)
@@ -259,7 +260,8 @@ print("LFT small-gain route:", lft_message)
 # each accepted point verified by the scaled closed loop's H∞ norm).
 
 # %%
-NEUTRAL = 1e-4     # 1/s: a slowest pole this close to the axis is the neutral speed mode; its sign is solver noise
+NEUTRAL = 3e-4     # 1/s: slowest poles this close to the axis (time constants above 55 min) are the neutral speed mode;
+#                   their sign and size are solver round-off (they changed between runs), so they are reported as such
 
 
 def dense_worst_pole(K_physical, feedback="state", speeds=np.linspace(fit_speeds[0], fit_speeds[-1], 31)):
@@ -278,7 +280,7 @@ try:
     reach = scaled.reach
     certified = (V0 * (1 - speed_scale * reach), V0 * (1 + speed_scale * reach))
     worst_certified = dense_worst_pole(family.physical_gain(scaled.K), speeds=np.linspace(*certified, 17))
-    on_real = ("slowest pole within 1e-4 1/s of the axis: the neutral speed mode" if abs(worst_certified) < NEUTRAL
+    on_real = ("slowest pole within 3e-4 1/s of the axis: the neutral speed mode" if abs(worst_certified) < NEUTRAL
                else f"max Re(pole) = {worst_certified:.2g} 1/s")
     scaled_message += (f"; it certifies the fitted model for |dV| < {reach:.3g}, {certified[0]:.1f}-{certified[1]:.1f} "
                        f"m/s (its gain on the real models there: {on_real})")
@@ -331,16 +333,46 @@ print("guaranteed mixed design:", guaranteed_message)
 out.result("mixnorm.guaranteed.certified_speed_min", guaranteed_range[0], "m/s",
            note="lower edge of the speed range certified by the guaranteed design's scaled small gain (fitted model)")
 out.result("mixnorm.guaranteed.certified_speed_max", guaranteed_range[1], "m/s", note="upper edge")
+# %% [markdown]
+# **The polytopic route.** For $V_{min} \le V \le V_{max}$ the point $(\delta_V, \delta_V^2)$ lies in the polygon
+# bounded by the chord of the parabola and its tangents (`speed_lft.covering_polygon`; the slide-58 triangle is the
+# two-tangent case on $[-1, 1]$), so the mixed LMIs with one $X$ at its vertices hold at every speed between: over
+# the fitted range, and, as an independent check of the scaled small gain, over the guaranteed design's range.
+# Without hard bounds the H2/Hg LMIs are feasible exactly when a common quadratic Lyapunov function and a state
+# feedback stabilise every vertex, so an infeasibility certificate rules that out for the polygon.
+
+# %%
+def polytope_route(V_min, V_max):
+    try:
+        d = nl.synthesize(family.polygon_plants(V_min, V_max, polygon_tangents), mixed_specs, solver=solver,
+                          accept_inaccurate=True)
+    except LmiError as exc:
+        return None, str(exc)
+    worst = dense_worst_pole(family.physical_gain(d.K), speeds=np.linspace(V_min, V_max, 17))
+    on_real = ("slowest pole within 3e-4 1/s of the axis: the neutral speed mode" if abs(worst) < NEUTRAL
+               else f"max Re(pole) = {worst:.2g} 1/s")
+    return d, f"gain found ({d.solution.status}); on the real models {V_min:.1f}-{V_max:.1f} m/s: {on_real}"
+
+
+full_polytope, full_polytope_message = polytope_route(fit_speeds[0], fit_speeds[-1])
+reduced_polytope, reduced_polytope_message = polytope_route(*guaranteed_range)
+print("polytope, fitted range:", full_polytope_message)
+print("polytope, guaranteed range:", reduced_polytope_message)
+
+# %%
 out.table("routes", ["route", "outcome"],
           [["static output feedback, M C_y = C_y X (slides 56-57), H2 tracking, nominal plant", output_feedback_message],
            ["static output feedback, mixed H2 + Hg at 66, 80, 96 m/s", of_mixed_message],
-           ["covering triangle (slide 58 polytope), H2 tracking", triangle_message],
            ["LFT channel, min ||T_ydelta,udelta||_inf (small gain needs < 1)", lft_message],
            ["LFT channel with block scalings D = blkdiag(D1, D2) (repeated scalars dV, dV^2)", scaled_message],
            [f"slide-54 objective: rho_delta = {weights.rho_uncertainty:g} on gamma_delta (nominal) + H2 + Hg "
             "(66, 80, 96 m/s)", full_objective_message],
            [f"H2 + Hg (nominal) with the scaled small gain <= {scaled_level:g} (the 'guaranteed' controller)",
-            guaranteed_message]],
+            guaranteed_message],
+           [f"polytope covering the curve, {fit_speeds[0]:g}-{fit_speeds[-1]:g} m/s ({polygon_tangents} tangents), "
+            "H2 + Hg", full_polytope_message],
+           [f"polytope covering the curve over the guaranteed range {guaranteed_range[0]:.1f}-"
+            f"{guaranteed_range[1]:.1f} m/s, H2 + Hg", reduced_polytope_message]],
           caption="The source's output feedback, the guaranteed robust routes and the full slide-54 objective on "
                   "the HALE plant")
 def delta_hinf(design):
@@ -416,7 +448,7 @@ out.figure(fig, "stability_vs_speed", speed=dense, **{f"{TAG[n]}_{m}": np.array(
 
 def slowest_pole(values):
     worst = float(max(values))
-    return (0.0, " (within +-1e-4 1/s of the axis: neutral, saved as 0)") if abs(worst) < NEUTRAL else (worst, "")
+    return (0.0, " (within +-3e-4 1/s of the axis: neutral, saved as 0)") if abs(worst) < NEUTRAL else (worst, "")
 
 
 for name in K:
@@ -578,11 +610,11 @@ out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our ma
 # %% [markdown]
 # ## What the figures show
 # * The fit of slide 58 matches the real models between the fit speeds to a few 1e-4 (relative), and its LFT
-#   reproduces the fit exactly; but neither guaranteed robust route (small-gain LFT, unstructured or with block
-#   scalings, and the covering triangle) yields a trusted gain here, nor does the full slide-54 objective (table
-#   `routes`). The scalings lower the small-gain level from about 100 to about 2: closer, still no certificate
-#   for the whole range (for complex $\delta$; a real-parameter multiplier could do better and was not tried), but
-#   a guaranteed one for about half of it, roughly 72-88 m/s, for the fitted model (`dscaled_certified_speed_*`).
+#   reproduces the fit exactly. No design is guaranteed over the whole fitted range: the polytopic LMIs over it are
+#   certified infeasible (table `routes`; the polygon contains the curve, so this is not a proof for the curve). The block scalings
+#   lower the small-gain level from about 100 to about 2 and so certify about half the range, roughly 72-88 m/s
+#   (`dscaled_certified_speed_*`), and the polytope over that range is feasible: two independent guaranteed routes
+#   agree. The full slide-54 objective with its H∞ term gives a gain unstable between the vertices.
 # * With the LMIs solved to their optimum (table `coordinates`: the H2 LMI now equals the Riccati optimum to
 #   1e-6), the nominal H2 design is fragile: stable from 66 to 80 m/s, its design speed, and unstable from 81 m/s
 #   up (poles up to +8 1/s at 96 m/s; figure `stability_vs_speed`), so at 96 m/s (slide 63's case) it diverges.
@@ -590,7 +622,7 @@ out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our ma
 #   above that plant's optimum, which happened to stay stable to about 91 m/s: its robustness was a solver artefact.
 # * The source's static output feedback (nominal H2, physical sensors) and the multi-vertex mixed design do not
 #   diverge anywhere from 66 to 96 m/s on either model, but both leave the speed mode (no throttle) neutral: their
-#   slowest poles lie within 1e-4 1/s of the axis (about -5e-5 and -1e-5 1/s in the run shown; the mixed design's
+#   slowest poles lie within 3e-4 1/s of the axis (about -5e-5 and -1e-5 1/s in the run shown; the mixed design's
 #   sign at 96 m/s changed between solves), saved as 0 in `max_real_pole_66_96`.
 # * The slides' qualitative claim, lower stresses with the mixed controller than with H2, holds for the guaranteed
 #   H2/Hg/H∞ design (the source's structure: H2 tracking, Hg stress and an H∞ bound on the uncertainty channel, here

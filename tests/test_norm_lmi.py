@@ -293,6 +293,25 @@ def test_covering_triangle_contains_the_parabola():
     assert np.all(lam >= -1e-12)
 
 
+@pytest.mark.parametrize("lo, hi, n", [(-1.0, 1.0, 2), (-0.875, 1.0, 3), (-0.45, 0.45, 5), (0.2, 0.9, 2)])
+def test_covering_polygon_contains_the_parabola_and_is_convex(lo, hi, n):
+    V = speed_lft.covering_polygon(lo, hi, n)
+    assert len(V) == n + 1
+    if (lo, hi, n) == (-1.0, 1.0, 2):
+        np.testing.assert_allclose(V[[0, 2, 1]], speed_lft.COVERING_TRIANGLE)
+    d = np.linspace(lo, hi, 401)
+    e = d**2
+    # inside every edge's half-plane (vertices in order: the parabola side is to the left going round)
+    loop = np.vstack([V, V[:1]])
+    for (x0, y0), (x1, y1) in zip(loop[:-1], loop[1:]):
+        cross = (x1 - x0) * (e - y0) - (y1 - y0) * (d - x0)
+        assert np.all(cross <= 1e-12) or np.all(cross >= -1e-12)
+    # and the chord is its upper edge, the tangents its lower edges
+    assert np.all(e <= np.interp(d, [lo, hi], [lo**2, hi**2]) + 1e-12)
+    with pytest.raises(ValueError, match="lo < hi"):
+        speed_lft.covering_polygon(1.0, -1.0)
+
+
 def test_polytopic_design_is_stable_and_bounded_on_a_dense_speed_grid():
     A0, A1, A2 = speed_terms()
     assert max(np.linalg.eigvals(A0 + A1 + A2).real) > 0                     # open loop unstable at dV = 1

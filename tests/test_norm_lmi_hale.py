@@ -10,6 +10,7 @@ from aselib import norm_lmi_checks as ck
 from aselib import speed_lft
 from aselib.flexible_aircraft import build_hale_model, make_hale_aircraft
 from aselib.generalized_plant import GeneralizedPlant, balancing_scaling, unscale_gain
+from aselib.lmi import LmiError
 
 V0 = 80.0
 FIT_SPEEDS = np.linspace(66.0, 96.0, 5)
@@ -194,3 +195,15 @@ def test_guaranteed_design_certifies_the_fitted_model_where_its_scaled_gain_says
     for dv in np.linspace(-1, 1, 41) / gamma * (1 - 1e-6):
         P = family.lft_plant(V0 * (1 + 0.2 * dv))
         assert np.linalg.eigvals(P.A + P.B_u @ d.K).real.max() < 0
+
+
+def test_polytopic_route_holds_on_the_guaranteed_range_and_fails_on_the_whole_one(family, weights):
+    """The independent check of the scaled small gain: the polygon covering (dV, dV^2) over 72.4-87.6 m/s gives a
+    gain that stabilises the fitted model all along the curve; over 66-96 m/s no trusted gain (notebook 04 found a
+    certified infeasibility there; an inaccurate answer is a failure too)."""
+    d = nl.synthesize(family.polygon_plants(72.4, 87.6), hd.mixed_specs(weights), accept_inaccurate=True)
+    for V in np.linspace(72.4, 87.6, 31):
+        P = family.fitted_plant(V)
+        assert np.linalg.eigvals(P.A + P.B_u @ d.K).real.max() < 0
+    with pytest.raises(LmiError):
+        nl.synthesize(family.polygon_plants(66.0, 96.0), hd.mixed_specs(weights), accept_inaccurate=True)
