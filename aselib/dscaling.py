@@ -72,20 +72,20 @@ def min_scaled_gain(plant: GeneralizedPlant, channel: str, blocks: Sequence[int]
         if Kc.shape != (nu, n):
             raise ValueError(f"K is {Kc.shape[0]}x{Kc.shape[1]}, expected {nu}x{n}")
         target = _closed(plant, Kc)                      # no input left: the LMIs only find the scaling
-    found = {}
+    found, failures = {}, {}
 
     def accepted(gamma):
         spec = nl.ChannelSpec(channel, "hinf", weight=0.0, bound=gamma, scaling_blocks=blocks)
         try:
-            d = nl.synthesize(target, [spec], solver=solver, **synthesis_options)
-        except LmiError:
+            found[gamma] = nl.synthesize(target, [spec], solver=solver, **synthesis_options)
+        except LmiError as exc:
+            failures[gamma] = exc
             return False
-        found[gamma] = d
         return True
 
     if not accepted(upper):
-        nl.synthesize(target, [nl.ChannelSpec(channel, "hinf", 0.0, upper, scaling_blocks=blocks)], solver=solver,
-                      **synthesis_options)           # raises the LMI error naming the reason
+        raise type(failures[upper])(f"scaled small gain: no verified solution at gamma = {upper:g} "
+                                    f"({failures[upper]})") from failures[upper]
     g_hi, g_lo = upper, upper * 1e-6
     if accepted(g_lo):
         g_hi, g_lo = g_lo, 0.0

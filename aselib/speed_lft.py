@@ -146,7 +146,7 @@ def covering_polygon(lo: float = -1.0, hi: float = 1.0, n_tangents: int = 2) -> 
     return np.array([(lo, lo**2)] + inner + [(hi, hi**2)])
 
 
-def triangle_vertices(terms, vertices=COVERING_TRIANGLE) -> list[np.ndarray]:
+def vertex_matrices(terms, vertices=COVERING_TRIANGLE) -> list[np.ndarray]:
     """M0 + M1 d + M2 e at the vertices (d, e) of a polygon covering (dV, dV^2) (default: the triangle)."""
     M0, M1, M2 = (np.asarray(t, dtype=float) for t in terms)
     return [M0 + d * M1 + e * M2 for d, e in np.asarray(vertices, dtype=float)]
@@ -159,10 +159,10 @@ def polytope_plants(plant: GeneralizedPlant, A_terms, B_u_terms=None, B_w_terms=
 
     The terms replace plant.A (and B_u, B_w); the plant's own A, B_u, B_w are ignored where terms are given.
     """
-    As = triangle_vertices(A_terms, vertices)
+    As = vertex_matrices(A_terms, vertices)
     none = [None] * len(As)
-    Bs = triangle_vertices(B_u_terms, vertices) if B_u_terms is not None else none
-    Ws = triangle_vertices(B_w_terms, vertices) if B_w_terms is not None else none
+    Bs = vertex_matrices(B_u_terms, vertices) if B_u_terms is not None else none
+    Ws = vertex_matrices(B_w_terms, vertices) if B_w_terms is not None else none
     return [plant.with_A(A, B, W) for A, B, W in zip(As, Bs, Ws)]
 
 
