@@ -144,8 +144,9 @@ print(f"simulation model: {simulation_model(V0).sys.nstates} states")
 # *Coordinates.* The states mix metres, radians and mass-normalised modal coordinates, and the LMI solvers are
 # sensitive to it: with a diagonal balancing alone the nominal H2 LMI stopped 65 % above the Riccati optimum of the
 # same problem on the fitted 80 m/s plant (earlier versions of this notebook), and stops 9 % above it on the real
-# 80 m/s plant (table `coordinates`): the solver stalls on a badly scaled $X$. On top of the balancing the plants are therefore put in the coordinates in which the H2-optimal
-# closed loop's controllability Gramian is the identity (`norm_lmi_checks.riccati_coordinates`, a similarity:
+# 80 m/s plant (table `coordinates`): the solver stalls on a badly scaled $X$. On top of the balancing the plants
+# are therefore put in the coordinates in which the H2-optimal closed loop's controllability Gramian is the identity
+# (`norm_lmi_checks.riccati_coordinates`, a similarity:
 # every norm and every gain is unchanged), so the optimal $X$ is near $I$. The table `coordinates` shows both.
 
 # %%
@@ -399,13 +400,15 @@ rows = []
 for name, d in designs.items():
     for key, res in d.channels.items():
         # the only designed delta:hinf term is the guaranteed design's, and it bounds the *scaled* norm
-        rows.append([name, key + (" (scaled)" if key == "delta:hinf" else ""), "nominal" if len(res.achieved_per_vertex) == 1 else
+        label = key + (" (scaled)" if key == "delta:hinf" else "")
+        rows.append([name, label, "nominal" if len(res.achieved_per_vertex) == 1 else
                      ", ".join(f"{v:g}" for v in robust_vertex_speeds) + " m/s", res.bound, res.achieved, res.gap])
     for ch, norm in (("tracking", "h2"), ("stress", "hg")):
         if f"{ch}:{norm}" not in d.channels:
             rows.append([name, f"{ch}:{norm}", "nominal (not designed)", None,
                          nl.achieved_norm(plant_V0.closed_loop(d.K, ch, d.feedback), norm), None])
-    rows.append([name, "delta:hinf", "LFT channel, unscaled" + ("" if "delta:hinf" in d.channels else " (not designed)"), None,
+    where = "LFT channel, unscaled" + ("" if "delta:hinf" in d.channels else " (not designed)")
+    rows.append([name, "delta:hinf", where, None,
                  "unstable at the fitted nominal" if delta_norm[name] is None else delta_norm[name], None])
 rows.append(["LQR (Riccati)", "tracking:h2", "nominal", None, riccati.level, None])
 out.table("norms", ["controller", "channel:norm", "plants", "LMI bound", "achieved (closed loop)",
@@ -535,7 +538,8 @@ for kind, V, _, _ in cases:
 # ## Peak values against the slides' axis ranges (figure-level comparison)
 # Each slide's axis range bounds the plotted curves of its two controllers (H2 and H2/H∞); our value is the
 # envelope over our counterparts, "H2", "H2/Hg (robust)" and "H2/Hg/Hinf (guaranteed)", where each is stable (the
-# output-feedback curve is ours, not the slides'). Status rule: an axis limit is not a computed value, and the source's weights, command and gust
+# output-feedback curve is ours, not the slides').
+# Status rule: an axis limit is not a computed value, and the source's weights, command and gust
 # amplitude are unknown, so nothing is `reproduced`: inside the slide's axis range → `not-reproducible` (consistent
 # with the figure, nothing more can be said); outside it → `differs` (the reason in the note).
 
@@ -611,7 +615,8 @@ out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our ma
 # ## What the figures show
 # * The fit of slide 58 matches the real models between the fit speeds to a few 1e-4 (relative), and its LFT
 #   reproduces the fit exactly. No design is guaranteed over the whole fitted range: the polytopic LMIs over it are
-#   certified infeasible (table `routes`; the polygon contains the curve, so this is not a proof for the curve). The block scalings
+#   certified infeasible (table `routes`; the polygon contains the curve, so this is not a proof for the curve).
+#   The block scalings
 #   lower the small-gain level from about 100 to about 2 and so certify about half the range, roughly 72-88 m/s
 #   (`dscaled_certified_speed_*`), and the polytope over that range is feasible: two independent guaranteed routes
 #   agree. The full slide-54 objective with its H∞ term gives a gain unstable between the vertices.
@@ -622,12 +627,13 @@ out.table("peaks_vs_axes", ["id", "slide axis limit", "ours", "our min", "our ma
 #   above that plant's optimum, which happened to stay stable to about 91 m/s: its robustness was a solver artefact.
 # * The source's static output feedback (nominal H2, physical sensors) and the multi-vertex mixed design do not
 #   diverge anywhere from 66 to 96 m/s on either model, but both leave the speed mode (no throttle) neutral: their
-#   slowest poles lie within 3e-4 1/s of the axis (about -5e-5 and -1e-5 1/s in the run shown; the mixed design's
-#   sign at 96 m/s changed between solves), saved as 0 in `max_real_pole_66_96`.
+#   slowest poles lie within 3e-4 1/s of the axis (of order 1e-5 to 1e-4 1/s, the mixed design's with either sign
+#   at 96 m/s between runs), saved as 0 in `max_real_pole_66_96`.
 # * The slides' qualitative claim, lower stresses with the mixed controller than with H2, holds for the guaranteed
 #   H2/Hg/H∞ design (the source's structure: H2 tracking, Hg stress and an H∞ bound on the uncertainty channel, here
 #   block-scaled) at 80 m/s: its stress peaks are about 0.55 of H2's in the manoeuvre and 0.86 in the gust (0.99
-#   in the 68 m/s gust), at the price of a slower climb (about 68 of the 100 m in 40 s) — the trade of slides 59-62. It is certified for
+#   in the 68 m/s gust), at the price of a slower climb (about 68 of the 100 m in 40 s) — the trade of slides
+#   59-62. It is certified for
 #   72-88 m/s only (fitted model) and on the real models it loses stability, slowly (+1.4e-3 1/s at 96 m/s), above
 #   about 89 m/s, so slide 63's 96 m/s case is out of its reach. The multi-vertex H2/Hg design, stable to 96 m/s,
 #   does **not** show the claim with our weights: its stress peaks are above H2's at 80 and 68 m/s (ratios
