@@ -28,6 +28,7 @@ import numpy as np
 from . import speed_lft, two_dof
 from .datafile import load_parameters
 from .generalized_plant import GeneralizedPlant, balancing_scaling, unscale_gain
+from .norm_lmi_checks import riccati_coordinates
 
 DESIGN_FILE = Path(__file__).resolve().parent.parent / "data" / "04_mixed_norm_lmi_design.yaml"
 TRACKED = ("altitude", "airspeed")
@@ -150,10 +151,6 @@ class SpeedFamily:
         r = self.lft.B_delta.shape[1]
         return with_channel.with_A(plant.A, plant.B_u, np.hstack([with_channel.B_w[:, :r], plant.B_w]))
 
-    def triangle_plants(self) -> list:
-        """The plant at the covering triangle's vertices (dV, dV^2) = (-1, 1), (1, 1), (0, -1)."""
-        return speed_lft.polytope_plants(self.nominal, self.fit_A.terms, self.fit_B_u.terms, self.fit_B_w.terms)
-
     def polygon_plants(self, V_min: float, V_max: float, n_tangents: int = 4) -> list:
         """The fitted plant at the vertices of the polygon covering (dV, dV^2) for V_min <= V <= V_max
         (:func:`aselib.speed_lft.covering_polygon`): LMIs at these vertices hold for every speed between."""
@@ -180,8 +177,6 @@ def fit_speed_family(build: Callable[[float], GeneralizedPlant], speeds: Sequenc
     (:func:`aselib.norm_lmi_checks.riccati_coordinates`: the H2 optimum's Gramian becomes ~ I, which conditions
     the LMIs).
     """
-    from .norm_lmi_checks import riccati_coordinates
-
     speeds = np.asarray(speeds, dtype=float)
     raw = [build(float(V)) for V in speeds]
     near = int(np.argmin(np.abs(speeds - V0)))

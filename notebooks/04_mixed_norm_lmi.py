@@ -81,6 +81,7 @@ solver = "CLARABEL"                # LMI solver (SCS: the benchmark's cross-chec
 riccati_coordinates = True         # condition the LMIs in the H2 optimum's Gramian coordinates (False: balancing only)
 
 # %%
+import functools
 import time
 
 import matplotlib.pyplot as plt
@@ -128,6 +129,7 @@ def simulation_model(V):
     return build_hale_model(V, altitude, n_sim, "unified", aircraft=ac_sim, aero="jones", gust_delay=True)
 
 
+@functools.cache      # the dense stability checks below revisit the same speeds (about 50 ms a plant)
 def design_plant(V):
     return hd.hale_design_plant(synthesis_model(V), weights)
 
