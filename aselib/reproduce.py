@@ -35,6 +35,16 @@ EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 1, 2, 130
 # The kernel talks to its local driver over loopback; ipykernel's start-up warning about unencrypted TCP is noise
 # here, and errors still reach stderr.
 KERNEL_ARGUMENTS = ["--IPKernelApp.log_level=ERROR"]
+if sys.platform.startswith("linux"):
+    # A kernel must die with the worker that started it: ipykernel notices a dead parent only within a second, and
+    # an orphan in that second runs on mid-cell and writes into a staging folder the driver has already removed.
+    # prctl(PR_SET_PDEATHSIG = 1, SIGKILL) asks Linux to kill the kernel when its parent exits; the parent check
+    # after it covers a worker that died before the kernel got this far. One expression: the notebook's namespace
+    # stays empty.
+    KERNEL_ARGUMENTS.append(
+        "--IPKernelApp.exec_lines=[\"__import__('ctypes').CDLL(None).prctl(1, 9) == 0 and "
+        "__import__('os').getppid() != int(__import__('os').environ.get('JPY_PARENT_PID') or __import__('os').getppid()) and "
+        "__import__('os')._exit(1)\"]")
 # One BLAS thread per kernel: results must not depend on the thread count, and workers share two cores.
 KERNEL_ENV = {"MPLBACKEND": "Agg", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
               "PYTHONHASHSEED": "0", "PYDEVD_DISABLE_FILE_VALIDATION": "1"}

@@ -109,18 +109,29 @@ def test_interrupted_run_leaves_previous_outputs_and_no_staging(populated):
     assert snapshot(populated) == before and no_debris(populated)
 
 
+# Kills the worker that runs the kernel, then writes (as a notebook mid-cell would) a moment later, next to `out/`.
+KILL_OWN_WORKER = """import os, pathlib, signal
+survivor = pathlib.Path(os.environ["ASELIB_OUTPUT_DIR"]).parents[2] / "kernel-outlived-worker"
+os.kill(os.getppid(), signal.SIGKILL)
+time.sleep(0.2)
+survivor.write_text("this kernel ran on after its worker died")
+"""
+
+
 def test_killed_worker_leaves_previous_outputs(populated, tmp_path):
-    """A notebook that kills its own worker process: the run fails, nothing is half-written."""
+    """A notebook that kills its own worker process: the run fails, nothing is half-written, the kernel dies too."""
     killer = tmp_path / "notebooks"
     killer.mkdir()
     for source in FIXTURE_NOTEBOOKS.glob("*.py"):
         text = source.read_text()
         if source.name == "01_tiny.py":
-            text = text.replace("time.sleep(sleep_seconds)", "import os, signal; os.kill(os.getppid(), signal.SIGKILL)")
+            text = text.replace("time.sleep(sleep_seconds)", KILL_OWN_WORKER)
         (killer / source.name).write_text(text)
     before = snapshot(populated / "01_tiny")
     done = run_runner("--notebooks-dir", str(killer), "--out", str(populated), "--force", "-j", "2")
     assert done.returncode == 1 and "01_tiny" in done.stderr and "worker process died" in done.stderr
+    time.sleep(1.5)  # ipykernel's own parent poll (1 s) is too slow: a kernel alive in that second writes debris
+    assert not (tmp_path / "kernel-outlived-worker").exists()
     assert snapshot(populated / "01_tiny") == before and no_debris(populated)
 
 
