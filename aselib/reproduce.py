@@ -41,10 +41,10 @@ if sys.platform.startswith("linux"):
     # prctl(PR_SET_PDEATHSIG = 1, SIGKILL) asks Linux to kill the kernel when its parent exits; the parent check
     # after it covers a worker that died before the kernel got this far. One expression: the notebook's namespace
     # stays empty.
-    KERNEL_ARGUMENTS.append(
-        "--IPKernelApp.exec_lines=[\"__import__('ctypes').CDLL(None).prctl(1, 9) == 0 and "
-        "__import__('os').getppid() != int(__import__('os').environ.get('JPY_PARENT_PID') or __import__('os').getppid()) and "
-        "__import__('os')._exit(1)\"]")
+    _KERNEL_GUARD = ("__import__('ctypes').CDLL(None).prctl(1, 9) == 0 and __import__('os').getppid() != "
+                     "int(__import__('os').environ.get('JPY_PARENT_PID') or __import__('os').getppid()) and "
+                     "__import__('os')._exit(1)")
+    KERNEL_ARGUMENTS.append(f'--IPKernelApp.exec_lines=["{_KERNEL_GUARD}"]')
 # One BLAS thread per kernel: results must not depend on the thread count, and workers share two cores.
 KERNEL_ENV = {"MPLBACKEND": "Agg", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
               "PYTHONHASHSEED": "0", "PYDEVD_DISABLE_FILE_VALIDATION": "1"}
