@@ -5,6 +5,9 @@ beam of aselib.strain_beam is attached to a body frame B that flies; the state i
 h, lambda) with beta the body twist (velocity and angular velocity of B in B), theta the pitch angle, h the
 altitude and lambda the Peters inflow states of every strip.
 
+The equations below are written once, in FlexibleAircraftBase, for any set of free twist components of B; the
+whole aircraft in six degrees of freedom (both halves, quaternion attitude) is aselib.flexible_flight6dof.
+
 Symmetric half model (stated assumption). The data file describes the right half of the aircraft. The thesis's
 cases are all symmetric (vertical gusts uniform along the span, symmetric elevons), so only the right half is
 modelled and the motion of B is restricted to the plane of symmetry: forward and vertical velocity (v_y, v_z in B:
@@ -41,7 +44,6 @@ from .strain_beam import COMPLEX_STEP, StrainBeam, ad_matrix, adjoint_inverse
 from .strip_aero import StripAerodynamics, model_from_dict
 
 G0 = 9.80665
-_RB = [1, 2, 3]                  # twist components of B kept in symmetric flight: v_y, v_z, w_x
 _FD_STEP = 1e-6                  # h * |eps_dot| of the central difference for Jdot (exact under an outer complex step)
 
 
@@ -76,7 +78,7 @@ class Trim:
     controls: np.ndarray         # rad, one per control surface
     eps: np.ndarray              # full strain vector
     x: np.ndarray                # state at trim
-    u: np.ndarray                # inputs at trim (controls, half thrust)
+    u: np.ndarray                # inputs at trim (controls, the model's thrust share)
     residual_norm: float         # |generalised force residual| (N, N m)
     iterations: int
 
@@ -102,8 +104,18 @@ class FreeFreeModes:
     n_rigid: int
 
 
-class SymmetricFlexibleAircraft:
-    """The right half of a symmetric flexible aircraft in longitudinal flight (module docstring for the model)."""
+class FlexibleAircraftBase:
+    """Strain-based beam on a flying body frame B, with strips and gravity: the equations of motion shared by the
+    symmetric half model (SymmetricFlexibleAircraft) and the whole aircraft in six degrees of freedom
+    (aselib.flexible_flight6dof.FlexibleAircraft6DOF). A subclass fixes which twist components of B are free
+    (`rigid_components`: indices into (v_x, v_y, v_z, w_x, w_y, w_z)), the attitude states that follow them
+    (`kinematic_states`: name -> size), how they give the rotation of B (`body_rotation`) and how they move
+    (`kinematic_rates`), and the level-flight state (`state`)."""
+
+    rigid_components: tuple = ()
+    kinematic_states: tuple = ()
+    thrust_share = 1.0           # the model's thrust input as a fraction of the whole aircraft's thrust
+    mass_factor = 1.0            # whole-aircraft mass / modelled mass
 
     def __init__(self, beam: StrainBeam, aero: StripAerodynamics, altitude: float, rigid_extension: bool = True,
                  gravity: float = G0, root_moment_element: tuple[str, int] = ("wing", 0),
@@ -118,9 +130,19 @@ class SymmetricFlexibleAircraft:
         self.nf = nf = len(self.free)
         self.ns, self.N = aero.n_strips, aero.n_inflow
         self.nc = len(aero.controls)
-        self.index = {"q": slice(0, nf), "qd": slice(nf, 2 * nf), "beta": slice(2 * nf, 2 * nf + 3),
-                      "theta": 2 * nf + 3, "h": 2 * nf + 4, "lam": slice(2 * nf + 5, 2 * nf + 5 + self.ns * self.N)}
-        self.nx = 2 * nf + 5 + self.ns * self.N
+        self._rb = list(self.rigid_components)
+        self.nrb = nrb = len(self._rb)
+        # the generalised-force rows that level-flight trim zeroes: strains, forward and vertical force, pitch
+        self._trim_rows = np.r_[np.arange(nf), nf + np.array([self._rb.index(c) for c in (1, 2, 3)])]
+        self._thrust_row = nf + self._rb.index(1)
+        self.index = {"q": slice(0, nf), "qd": slice(nf, 2 * nf), "beta": slice(2 * nf, 2 * nf + nrb)}
+        at = 2 * nf + nrb
+        for name, size in self.kinematic_states:
+            self.index[name] = at if size == 1 else slice(at, at + size)
+            at += size
+        self._kinematic = slice(2 * nf + nrb, at)
+        self.index["lam"] = slice(at, at + self.ns * self.N)
+        self.nx = at + self.ns * self.N
         self.nu = self.nc + 1
         self._ms = beam._mass_stations
         self._Mb = beam._Mb[self._ms]
@@ -188,15 +210,29 @@ class SymmetricFlexibleAircraft:
         return eps
 
     def _kin(self, eps):
-        """Frames and the combined Jacobians Jf (strain rates then v_y, v_z, w_x of B) at all stations."""
+        """Frames and the combined Jacobians Jf (strain rates then the free twist components of B) at all
+        stations."""
         kin = self.beam.kinematics(eps)
-        Jrb = adjoint_inverse(kin.H)[..., _RB]
+        Jrb = adjoint_inverse(kin.H)[..., self._rb]
         return kin.H, np.concatenate([kin.J[..., self.free], Jrb], axis=-1)
 
+    def body_rotation(self, x):
+        """Rotation matrices (B, 3, 3) of B in the inertial frame (z up) for a batch of states."""
+        raise NotImplementedError
+
+    def kinematic_rates(self, x, beta, R):
+        """Time derivatives (B, n) of the attitude and position states."""
+        raise NotImplementedError
+
+    def state(self, q, theta, speed, h=None):
+        """Level-flight state: strains q, pitch theta, inertial velocity `speed` horizontal, zero rates."""
+        raise NotImplementedError
+
     def evaluate(self, x, u, wg=None, wgd=None):
-        """The nonlinear model for a batch of states x (B, nx), inputs u (controls, half thrust), gust w_g and
-        dw_g/dt per strip; complex-safe. Returns x_dot (B, nx) and the generalised force Q (B, nf + 3) on the
-        strains and on (v_y, v_z, w_x) that the accelerations balance (Mtot zeta_dot = Q; zero at trim)."""
+        """The nonlinear model for a batch of states x (B, nx), inputs u (controls, thrust share), gust w_g and
+        dw_g/dt per strip; complex-safe. Returns x_dot (B, nx) and the generalised force Q (B, nf + nrb) on the
+        strains and on the free twist components of B that the accelerations balance (Mtot zeta_dot = Q; zero at
+        trim)."""
         x = np.atleast_2d(x)
         Bn = x.shape[0]
         nf, ns, N, aero = self.nf, self.ns, self.N, self.aero
@@ -205,7 +241,8 @@ class SymmetricFlexibleAircraft:
         wg = np.zeros((Bn, ns)) if wg is None else np.broadcast_to(np.asarray(wg), (Bn, ns))
         wgd = np.zeros((Bn, ns)) if wgd is None else np.broadcast_to(np.asarray(wgd), (Bn, ns))
         q, qd, beta = x[:, ix["q"]], x[:, ix["qd"]], x[:, ix["beta"]]
-        th = x[:, ix["theta"]]
+        Rb = self.body_rotation(x)
+        up = Rb[:, 2, :]                 # the inertial vertical seen in B: R_B^T (0, 0, 1)
         lam = x[:, ix["lam"]].reshape(Bn, ns, N)
         eps = self.full_strains(q)
         epsd = np.zeros_like(eps)
@@ -236,22 +273,21 @@ class SymmetricFlexibleAircraft:
         M = _gram(Js, Mb @ Js)
         Q = -_project(Js, wrench)
         # gravity in B, then in each station frame
-        sin, cos = np.sin(th), np.cos(th)
-        gB = np.stack([0 * th, -self.g * sin, -self.g * cos], axis=1)
+        gB = -self.g * up
         R = H[:, s, :3, :3]
         gk = (np.swapaxes(R, -1, -2) @ gB[:, None, :, None])[..., 0]
         Q = Q + _project(Js, (Mb[:, :, :3] @ gk[..., None])[..., 0])
         # elastic and structural damping
         epsf = eps[:, self.free] - self.beam.eps0[self.free]
         Q[:, :nf] -= epsf @ self._K.T + qd @ self._C.T
-        # thrust (half aircraft) along y_B through the origin of B
-        Q[:, nf] += u[:, self.nc]
+        # thrust (the model's share) along y_B through the origin of B
+        Q[:, self._thrust_row] += u[:, self.nc]
         # aerodynamics
         st = aero.stations
         Rst = H[:, st, :3, :3]
         Jst, etst = Jf[:, st], eta[:, st]
-        airB = np.stack([0 * wg, wg * sin[:, None], wg * cos[:, None]], axis=2)       # R_B^T (0, 0, w_g)
-        airdB = np.stack([0 * wgd, wgd * sin[:, None], wgd * cos[:, None]], axis=2)
+        airB = wg[..., None] * up[:, None, :]          # R_B^T (0, 0, w_g)
+        airdB = wgd[..., None] * up[:, None, :]
         urel = etst[..., :3] - (np.swapaxes(Rst, -1, -2) @ airB[..., None])[..., 0]
         wrel = etst[..., 3:]
         delta = u[:, self.flap_columns()] if self.nc else np.zeros((Bn, 0))
@@ -273,8 +309,7 @@ class SymmetricFlexibleAircraft:
         force = aero.inflow_forcing(urel, wrel, acc[..., 2], acc[..., 3])
         rl = -(urel[..., 1] / aero.b)[..., None] * lam + force[..., None] * aero.inflow.c
         lamd = np.einsum("ij,bkj->bki", np.linalg.inv(aero.inflow.A), rl).reshape(Bn, ns * N)
-        hdot = sin * beta[:, 0] + cos * beta[:, 1]
-        xdot = np.concatenate([qd, zd, beta[:, 2:3], hdot[:, None], lamd], axis=1)
+        xdot = np.concatenate([qd, zd, self.kinematic_rates(x, beta, Rb), lamd], axis=1)
         return xdot, Q
 
     def flap_columns(self):
@@ -285,21 +320,11 @@ class SymmetricFlexibleAircraft:
         return self.evaluate(np.asarray(x)[None], u, wg, wgd)[0][0]
 
     # -- trim ---------------------------------------------------------------------------------------------------
-    def state(self, q, theta, speed, h=None):
-        """Level-flight state: strains q, pitch theta, inertial velocity (0, speed, 0) horizontal, zero rates."""
-        q = np.asarray(q)
-        x = np.zeros(q.shape[:-1] + (self.nx,), dtype=np.result_type(q, theta, float))
-        x[..., self.index["q"]] = q
-        x[..., self.index["beta"].start] = speed * np.cos(theta)
-        x[..., self.index["beta"].start + 1] = -speed * np.sin(theta)
-        x[..., self.index["theta"]] = theta
-        x[..., self.index["h"]] = self.altitude if h is None else h
-        return x
-
     def trim(self, speed: float, start: Trim | None = None, tol: float = 1e-8, max_iter: int = 40,
              theta_limit_deg: float = 25.0, control_limit_deg: float = 30.0) -> Trim:
-        """Level flight at `speed` by Newton on z = (free strains, theta, elevon(s) one collective, half thrust);
-        equations: zero generalised force on strains and on v_y, v_z, w_x of B. Exact (complex-step) Jacobian,
+        """Level flight at `speed` by Newton on z = (free strains, theta, elevon(s) one collective, thrust share);
+        equations: zero generalised force on strains and on v_y, v_z, w_x of B (in a whole-aircraft model the
+        lateral ones vanish by symmetry). Exact (complex-step) Jacobian,
         backtracking. Raises TrimError when Newton fails or the solution needs a body angle, elevon or thrust
         outside physical limits (|theta| <= theta_limit, |delta| <= control_limit, thrust >= 0)."""
         speed = float(speed)
@@ -311,7 +336,7 @@ class SymmetricFlexibleAircraft:
         z = np.zeros(nf + 3)
         if start is not None:
             z[:nf] = start.eps[self.free]
-            z[nf], z[nf + 1], z[nf + 2] = start.theta, start.controls[0], start.thrust / 2
+            z[nf], z[nf + 1], z[nf + 2] = start.theta, start.controls[0], start.thrust * self.thrust_share
         else:
             z[:nf] = self.beam.eps0[self.free]
             z[nf] = 0.05
@@ -321,7 +346,7 @@ class SymmetricFlexibleAircraft:
             Z = np.atleast_2d(Z)
             x = self.state(Z[:, :nf], Z[:, nf], speed)
             u = np.concatenate([np.repeat(Z[:, nf + 1:nf + 2], nc, axis=1), Z[:, nf + 2:nf + 3]], axis=1)
-            return self.evaluate(x, u)[1]
+            return self.evaluate(x, u)[1][:, self._trim_rows]
 
         scale = np.concatenate([np.full(nf, 1.0), np.full(3, 1.0)])
         r = resid(z)[0].real
@@ -347,19 +372,20 @@ class SymmetricFlexibleAircraft:
         else:
             raise TrimError(f"no level-flight trim at {speed:g} m/s, {self.altitude:g} m: Newton did not converge "
                             f"(residual {np.linalg.norm(r):.3g})")
-        theta, delta, thrust_half = z[nf], z[nf + 1], z[nf + 2]
+        theta, delta, thrust_model = z[nf], z[nf + 1], z[nf + 2]
+        thrust = thrust_model / self.thrust_share
         problems = []
         if abs(np.degrees(theta)) > theta_limit_deg:
             problems.append(f"body angle {np.degrees(theta):.1f} deg beyond +-{theta_limit_deg:g} deg")
         if abs(np.degrees(delta)) > control_limit_deg:
             problems.append(f"elevon {np.degrees(delta):.1f} deg beyond +-{control_limit_deg:g} deg")
-        if thrust_half < 0:
-            problems.append(f"negative thrust {2 * thrust_half:.3g} N")
+        if thrust < 0:
+            problems.append(f"negative thrust {thrust:.3g} N")
         if problems:
             raise TrimError(f"no level-flight trim at {speed:g} m/s, {self.altitude:g} m: " + "; ".join(problems))
         eps = self.full_strains(z[:nf])
-        u = np.r_[np.full(nc, delta), thrust_half]
-        return Trim(speed, self.altitude, float(theta), float(2 * thrust_half), np.full(nc, delta), eps,
+        u = np.r_[np.full(nc, delta), thrust_model]
+        return Trim(speed, self.altitude, float(theta), float(thrust), np.full(nc, delta), eps,
                     self.state(z[:nf], theta, speed), u, float(np.linalg.norm(r)), it)
 
     # -- linearisation ------------------------------------------------------------------------------------------
@@ -397,8 +423,7 @@ class SymmetricFlexibleAircraft:
         bending moment (N m, EI_flat k_y of the first wing element)."""
         names = ["plunge", "pitch", "tip_displacement", "root_moment"]
         C = np.zeros((4, self.nx))
-        C[0, self.index["h"]] = 1.0
-        C[1, self.index["theta"]] = 1.0
+        C[0], C[1] = self.attitude_rows(trim)
         q0 = trim.eps[self.free]
         Zc = np.repeat(q0[None].astype(complex), self.nf, axis=0)
         Zc[np.arange(self.nf), np.arange(self.nf)] += 1j * COMPLEX_STEP
@@ -416,21 +441,62 @@ class SymmetricFlexibleAircraft:
 
     # -- free-free structure ------------------------------------------------------------------------------------
     def free_free_modes(self, n_modes: int = 12) -> FreeFreeModes:
-        """Vibration of the free-free half aircraft in vacuo about the undeformed state: M(eps0) with the rigid-body
-        columns of B, stiffness blockdiag(K, 0): the symmetric rigid-body modes (fore-aft, plunge, pitch) come out
-        at zero frequency."""
+        """Vibration of the free-free aircraft in vacuo about the undeformed state: M(eps0) with the rigid-body
+        columns of B, stiffness blockdiag(K, 0): the rigid-body modes come out at zero frequency (three symmetric
+        ones, fore-aft, plunge and pitch, in the half model; six in the whole aircraft)."""
         H, Jf = self._kin(self.beam.eps0[None])
         s = self._ms
         M = np.einsum("kai,kac,kcj->ij", Jf[0, s], self._Mb, Jf[0, s])
-        K = linalg.block_diag(self._K, np.zeros((3, 3)))
+        K = linalg.block_diag(self._K, np.zeros((self.nrb, self.nrb)))
         w2 = np.sort(linalg.eigh(K, M, eigvals_only=True))
         freq = np.sign(w2) * np.sqrt(np.abs(w2))
         n_rigid = int(np.sum(np.abs(freq) < 1e-6 * np.abs(freq).max()))   # zero to round-off
         return FreeFreeModes(freq[:n_modes], n_rigid)
 
     def total_mass(self) -> float:
-        """Mass of the whole aircraft (twice the half model)."""
-        return 2.0 * self.beam.total_mass()
+        """Mass of the whole aircraft (twice the beam's in the half model)."""
+        return self.mass_factor * self.beam.total_mass()
+
+
+class SymmetricFlexibleAircraft(FlexibleAircraftBase):
+    """The right half of a symmetric flexible aircraft in longitudinal flight (module docstring for the model):
+    B moves in the plane of symmetry (v_y, v_z, w_x), its attitude is the pitch angle theta, h the altitude."""
+
+    rigid_components = (1, 2, 3)
+    kinematic_states = (("theta", 1), ("h", 1))
+    thrust_share = 0.5
+    mass_factor = 2.0
+
+    def body_rotation(self, x):
+        th = x[:, self.index["theta"]]
+        c, s = np.cos(th), np.sin(th)
+        R = np.zeros((x.shape[0], 3, 3), dtype=np.result_type(th, float))
+        R[:, 0, 0] = 1.0
+        R[:, 1, 1], R[:, 1, 2], R[:, 2, 1], R[:, 2, 2] = c, -s, s, c
+        return R
+
+    def kinematic_rates(self, x, beta, R):
+        # theta' = w_x; h' = vertical component of the velocity of B (v_x = 0)
+        hdot = R[:, 2, 1] * beta[:, 0] + R[:, 2, 2] * beta[:, 1]
+        return np.stack([beta[:, 2], hdot], axis=1)
+
+    def state(self, q, theta, speed, h=None):
+        """Level-flight state: strains q, pitch theta, inertial velocity (0, speed, 0) horizontal, zero rates."""
+        q = np.asarray(q)
+        x = np.zeros(q.shape[:-1] + (self.nx,), dtype=np.result_type(q, theta, float))
+        x[..., self.index["q"]] = q
+        x[..., self.index["beta"].start] = speed * np.cos(theta)
+        x[..., self.index["beta"].start + 1] = -speed * np.sin(theta)
+        x[..., self.index["theta"]] = theta
+        x[..., self.index["h"]] = self.altitude if h is None else h
+        return x
+
+    def attitude_rows(self, trim: Trim) -> tuple[np.ndarray, np.ndarray]:
+        """Rows of C giving plunge (m) and pitch (rad) deviations from the states."""
+        plunge, pitch = np.zeros(self.nx), np.zeros(self.nx)
+        plunge[self.index["h"]] = 1.0
+        pitch[self.index["theta"]] = 1.0
+        return plunge, pitch
 
 
 # ---------------------------------------------------------------------------------------------------------------
