@@ -25,7 +25,9 @@
 # * The aircraft is Su & Cesnik's BWB (J. Aircraft 47(5), 2010; data transcribed via AeroBeams.jl,
 #   `data/09_bwb_lqr_model.yaml`, right half). **Symmetric half model**: the right half's strain-based beam is
 #   clamped at the centreline to a body frame that moves in the plane of symmetry (forward and vertical velocity,
-#   pitch rate, pitch angle; no quaternion needed); all the thesis's cases are symmetric. Gravity, thrust (along
+#   pitch rate, pitch angle; no quaternion needed); all the thesis's cases are symmetric. The whole aircraft (both
+#   halves, six degrees of freedom, quaternion attitude) is built from the same file to check that, and for its
+#   antisymmetric modes (sections below). Gravity, thrust (along
 #   the body axis through the centreline reference point: the thrust line is not published) and strip
 #   aerodynamics with Peters inflow (`aselib.strip_aero`) and the elevon. Extension strains are held rigid
 #   (EA ~ 1e8 N). Constant density at 6096 m.
@@ -100,6 +102,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from aselib import flexible_flight as ff
+from aselib import flexible_flight6dof as ff6
 from aselib.gusts import dryden_scales
 from aselib.outputs import DATA_DIR, NotebookOutputs
 
@@ -148,6 +151,35 @@ out.table("free_free_frequencies", ["mode", "omega (rad/s)", "f (Hz)"], rows,
 for i in range(3):
     out.result(f"bwb.model.free_free_mode_{i + 1}_hz", modes.frequencies[3 + i] / (2 * np.pi), "Hz",
                note="first flexible symmetric modes, factor 1")
+
+# %% [markdown]
+# ## The whole aircraft in six degrees of freedom
+# The thesis's cases are all symmetric, so the analyses below use the half model. The whole aircraft, both halves
+# (the left one the mirror image of the right: `aselib.flexible_flight6dof`), free in all six rigid-body degrees of
+# freedom with a quaternion attitude, is built from the same file. In vacuo it has six rigid-body modes, repeats
+# every symmetric frequency of the half model, and adds the antisymmetric modes, which UM/NAST puts at 4.995,
+# 13.840 and 17.894 Hz (same reference as above): this checks the mirror image (frames, strip and control signs).
+
+# %%
+UM_NAST_ANTISYMMETRIC_HZ = [4.995, 13.840, 17.894]     # AeroBeams.jl test/referenceData/BWB/freqs.txt
+whole_base = ff6.FlexibleAircraft6DOF.from_yaml(MODEL, altitude_m, n_inflow=n_inflow, flat_bending_factor=1.0,
+                                                stiffness_damping=structural_damping_s)
+whole_modes = whole_base.free_free_modes(n_modes=14)
+out.result("bwb.model.n_rigid_modes_whole", whole_modes.n_rigid, "-", note="whole aircraft, both halves, 6 DOF")
+elastic = whole_modes.frequencies[whole_modes.n_rigid:] / (2 * np.pi)
+symmetric_hz = modes.frequencies[modes.n_rigid:] / (2 * np.pi)
+is_symmetric = [bool(np.min(np.abs(symmetric_hz - f)) < 1e-6 * f) for f in elastic]
+antisymmetric_hz = [f for f, sym in zip(elastic, is_symmetric) if not sym]
+rows, k = [], 0
+for i, (f, sym) in enumerate(zip(elastic, is_symmetric)):
+    ref = "" if sym or k >= len(UM_NAST_ANTISYMMETRIC_HZ) else UM_NAST_ANTISYMMETRIC_HZ[k]
+    k += 0 if sym else 1
+    rows.append([i + 1, f, "symmetric (= half model)" if sym else "antisymmetric", ref])
+out.table("free_free_whole_aircraft", ["elastic mode", "f (Hz)", "symmetry", "UM/NAST (Hz)"], rows,
+          caption="Free-free modes of the whole aircraft in vacuo (six rigid-body modes at zero not listed)")
+for i, (f, ref) in enumerate(zip(antisymmetric_hz, UM_NAST_ANTISYMMETRIC_HZ)):
+    out.result(f"bwb.model.antisymmetric_mode_{i + 1}_hz", f, "Hz",
+               note=f"UM/NAST {ref:g} Hz (in flight at 30 m/s); ours in vacuo, {100 * (f / ref - 1):+.1f} %")
 
 # %% [markdown]
 # ## Calibration: the wing flat-bending factor against the 112 m/s instability
@@ -314,6 +346,48 @@ try:
     model.trim(25.0, start=trims[trim_speeds[0]])
 except ff.TrimError as exc:
     print("as expected:", exc)
+
+# %% [markdown]
+# ### The whole aircraft at 90 m/s: the same trim, and its lateral-directional modes
+# Trimmed in wings-level flight, the whole aircraft must reproduce the half model's trim (its lateral forces vanish
+# by symmetry), and the half model's eigenvalues must be among its own. The eigenvalues it adds are the
+# antisymmetric ones: the lateral-directional flight modes and the antisymmetric elastic modes. The thesis gives no
+# lateral results, so these are predictions of the model; the BWB has no vertical tail and the strips give no side
+# force, so weak directional stability is to be expected.
+
+# %%
+whole = ff6.FlexibleAircraft6DOF.from_yaml(MODEL, altitude_m, n_inflow=n_inflow, flat_bending_factor=factor,
+                                           stiffness_damping=structural_damping_s)
+whole_trim = whole.trim(90.0)
+half_trim = trims[90.0]
+trim_difference = max(abs(whole_trim.theta / half_trim.theta - 1), abs(whole_trim.thrust / half_trim.thrust - 1),
+                      float(np.max(np.abs(whole_trim.controls / half_trim.controls[0] - 1))),
+                      float(np.max(np.abs(whole_trim.eps - whole.symmetric_strains(half_trim.eps)))))
+out.result("bwb.whole.speed_90.trim_difference", residual_bound(trim_difference), "-",
+           note="largest relative difference of body angle, thrust, elevons and strains from the half model's trim "
+                "(as the bound 1e-9 when below it: round-off)")
+eig_half = model.linearize(half_trim).eigenvalues()
+eig_whole = whole.linearize(whole_trim).eigenvalues()
+mismatch = max(np.min(np.abs(eig_whole - e)) / max(1.0, abs(e)) for e in eig_half)
+out.result("bwb.whole.speed_90.half_model_eigenvalue_mismatch", residual_bound(mismatch), "-",
+           note="largest relative distance of a half-model eigenvalue from the whole aircraft's (bound 1e-9)")
+new_roots = np.array([e for e in eig_whole if np.min(np.abs(eig_half - e)) > 1e-6 * max(1.0, abs(e))])
+neutral = np.abs(new_roots) < 1e-6
+lateral = new_roots[~neutral & (np.abs(new_roots.imag) < 3.0) & (np.abs(new_roots) < 20.0)]
+lateral = lateral[lateral.imag >= 0]
+rows = [[e.real, e.imag, abs(e.imag) / (2 * np.pi), -e.real / abs(e), 2 * np.pi / e.imag if e.imag > 0 else ""]
+        for e in sorted(lateral, key=abs)]
+out.table("whole_aircraft_lateral_roots", ["Re (1/s)", "Im (rad/s)", "f (Hz)", "damping ratio", "period (s)"], rows,
+          caption="New slow roots of the whole aircraft at 90 m/s (antisymmetric: lateral-directional flight modes)")
+print(f"{int(np.sum(neutral))} more neutral roots (heading, lateral position, quaternion norm); lateral roots:",
+      np.round(lateral, 4))
+oscillatory = lateral[lateral.imag > 0.3]
+if len(oscillatory):
+    dutch = oscillatory[np.argmin(np.abs(oscillatory))]
+    out.result("bwb.whole.speed_90.dutch_roll_real", dutch.real, "1/s",
+               note="the slow oscillatory antisymmetric root (Dutch-roll-like); prediction, thesis silent")
+    out.result("bwb.whole.speed_90.dutch_roll_frequency", dutch.imag, "rad/s", note="prediction, thesis silent")
+print(f"{time.perf_counter() - clock:.1f} s so far")
 
 # %% [markdown]
 # ## Root locus 100 → 125 m/s (thesis figures 2.6–2.7)
@@ -587,6 +661,13 @@ out.table("integration_check", ["run", "pitch", "tip displacement", "root moment
 #   1 deg/s pitch-rate kick into a bounded limit cycle of the coupled bending/short-period mode (about 4 and
 #   7 deg of pitch, 0.2 m at the tip) and plunges slowly; it does not depart to -90 deg within 10 s (the thesis's
 #   120 m/s claim). The LQR holds both speeds at trim: the controller does not fail at the 125 m/s analogue.
+# * **The whole aircraft.** Mirrored and free in six degrees of freedom, it reproduces the half model's trim and
+#   eigenvalues to round-off (results `bwb.whole.*`), so the symmetric analyses lose nothing by using the half.
+#   Its in-vacuo antisymmetric frequencies are within 1 % of UM/NAST's (4.95, 13.82, 17.73 against 4.995, 13.840,
+#   17.894 Hz). At 90 m/s its lateral-directional motion is weak: a slowly divergent spiral-like root and a
+#   lightly unstable 6 s oscillation (table `whole_aircraft_lateral_roots`), which is what a tailless flying wing
+#   with no side-force surfaces in the model should show. The thesis flies symmetric cases only, so nothing here
+#   is compared with it; the lateral numbers are predictions of this model.
 # * **Integration.** ROS2 at 2.5 ms against a 1.25 ms rerun (table above): 2-3 % in open loop, 7-8 % in closed loop
 #   over the first second. The closed loop is the harder case for the fixed-matrix method (aselib.flexible_simulation
 #   docstring); read the closed-loop peaks as figure-level numbers with that uncertainty.
