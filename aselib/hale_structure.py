@@ -21,7 +21,9 @@
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from scipy import linalg
@@ -127,12 +129,16 @@ class HaleAircraft:
         return InertiaIntegrals(self.mass, S1, S2, skew(s), X2, J, Phi.T @ MPhi)
 
 
-def make_hale_aircraft(data: AircraftData | None = None, n_modes: int = 6, stiffness_scale: float = 1.0,
+def make_hale_aircraft(data: AircraftData | None = None, n_modes: int = 6, stiffness_scale: float = 1.0, *,
+                       spar_wall: Callable | None = None, wing_twist: Callable | None = None,
                        **unknown) -> HaleAircraft:
     """Build the aircraft from the data file: size the spar, place the CG, compute the clamped wing modes.
 
     `n_modes` symmetric clamped wing modes are kept (1 to 20). `stiffness_scale` multiplies E and G after sizing
-    (masses unchanged), for studies of the rigid limit.
+    (masses unchanged), for studies of the rigid limit. A wing designed elsewhere (notebook 05's optimum) enters
+    through `spar_wall`, a function of eta = |y| / (b/2) at the element centres giving the tube wall (m) that
+    replaces the sizing, and `wing_twist`, a function of eta giving the twist (rad) added to the wing incidence
+    per strip; span, area and masses come from `data` as usual.
     """
     if unknown:
         raise TypeError(f"make_hale_aircraft got unknown keyword arguments {sorted(unknown)}")
@@ -165,6 +171,13 @@ def make_hale_aircraft(data: AircraftData | None = None, n_modes: int = 6, stiff
                     d["airfoil.htail_section_lift_curve_slope"], d["geometry.htail_incidence"], 0.0, 0.0,
                     lambda eta: np.ones_like(eta), tau_e)
 
+    if wing_twist is not None:
+        eta_strips = np.abs(0.5 * (wing.y_edges[:-1] + wing.y_edges[1:])) / half
+        twist = np.asarray(wing_twist(eta_strips), dtype=float)
+        if twist.shape != eta_strips.shape or not np.all(np.isfinite(twist)):
+            raise ValueError(f"wing_twist must return {eta_strips.size} finite angles (rad), one per strip")
+        wing = dataclasses.replace(wing, incidence=wing.incidence + twist)
+
     # --- spar sizing at the ultimate load factor: whole lift on the wing, minus the wing's own weight at the same
     # load factor (inertia relief; iterated because the spar mass depends on the wall thickness)
     n_ult = d["sizing.limit_load_factor"] * d["sizing.ultimate_factor"]
@@ -181,21 +194,31 @@ def make_hale_aircraft(data: AircraftData | None = None, n_modes: int = 6, stiff
     outboard = (np.abs(y_mid)[None, :] > np.abs(inboard_y)[:, None]) & (np.sign(y_mid)[None, :]
                                                                           == np.sign(y_mid)[:, None])
     arm = np.clip(np.abs(y_mid)[None, :] - np.abs(inboard_y)[:, None], 0, None) * outboard
-    wall = np.full_like(r_out, d["sizing.minimum_wall"])
-    for _ in range(30):
-        m_spar_strip = rho_m * np.pi * (r_out**2 - (r_out - wall) ** 2) * wing.width
-        net = strip_lift - n_ult * G0 * (m_spar_strip + m_ns_strip)
-        moment = arm @ net                              # bending moment at each element's inboard end
-        I_req = np.maximum(moment, 0.0) * r_out / sigma
-        ri4 = r_out**4 - 4 * I_req / np.pi
-        if np.any(ri4 <= 0):
-            raise ValueError("the spar tube cannot carry the sizing load even when solid: increase the spar "
-                             "radius or the material strength")
-        new = np.clip(r_out - ri4**0.25, d["sizing.minimum_wall"], r_out)
-        if np.max(np.abs(new - wall)) < 1e-7:
-            break
+    if spar_wall is None:
+        wall = np.full_like(r_out, d["sizing.minimum_wall"])
+        for _ in range(30):
+            m_spar_strip = rho_m * np.pi * (r_out**2 - (r_out - wall) ** 2) * wing.width
+            net = strip_lift - n_ult * G0 * (m_spar_strip + m_ns_strip)
+            moment = arm @ net                              # bending moment at each element's inboard end
+            I_req = np.maximum(moment, 0.0) * r_out / sigma
+            ri4 = r_out**4 - 4 * I_req / np.pi
+            if np.any(ri4 <= 0):
+                raise ValueError("the spar tube cannot carry the sizing load even when solid: increase the spar "
+                                 "radius or the material strength")
+            new = np.clip(r_out - ri4**0.25, d["sizing.minimum_wall"], r_out)
+            if np.max(np.abs(new - wall)) < 1e-7:
+                break
+            wall = new
         wall = new
-    wall = new
+    else:                                   # a wall designed elsewhere: no sizing
+        wall = np.asarray(spar_wall(np.abs(y_mid) / half), dtype=float)
+        if wall.shape != r_out.shape or not np.all(np.isfinite(wall)):
+            raise ValueError(f"spar_wall must return {r_out.size} finite wall thicknesses (m), one per element")
+        bad = (wall <= 0) | (wall > r_out)
+        if np.any(bad):
+            i = int(np.argmax(bad))
+            raise ValueError(f"spar_wall {wall[i]:.4g} m at element {i} is outside (0, outer radius "
+                             f"{r_out[i]:.4g} m]")
 
     # --- wing beam at the spar line, nose frame
     nodes = np.column_stack([np.zeros_like(y_nodes), y_nodes, np.zeros_like(y_nodes)])

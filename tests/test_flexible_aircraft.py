@@ -326,3 +326,31 @@ def test_linear_model_matches_the_nonlinear_equations_for_a_small_gust():
         scale = np.abs(nonlinear).max()
         assert scale > 0, name
         np.testing.assert_allclose(lin[i], nonlinear, atol=0.01 * scale, err_msg=name)
+
+
+def test_a_given_spar_wall_and_twist_rebuild_the_sized_aircraft_exactly(ac):
+    """The hooks for a wing designed elsewhere (notebook 05): handing back the sized wall as `spar_wall` gives the
+    same aircraft (masses, modes), and a uniform `wing_twist` is the same as that change of the wing incidence."""
+    half = ac.data["geometry.wing_span"] / 2
+    mid = 0.5 * (ac.wing.y_edges[:-1] + ac.wing.y_edges[1:])
+    right = mid > 0
+    eta_right, wall_right = np.abs(mid[right]) / half, ac.wall[right]
+
+    def wall(eta):
+        return np.interp(eta, eta_right, wall_right)
+
+    again = fa.make_hale_aircraft(n_modes=ac.n_modes, spar_wall=wall)
+    np.testing.assert_allclose(again.wall, ac.wall, rtol=1e-12)
+    assert again.wing_mass == pytest.approx(ac.wing_mass, rel=1e-12) and again.mass == pytest.approx(ac.mass, rel=1e-12)
+    np.testing.assert_allclose(again.modes.omega, ac.modes.omega, rtol=1e-9)   # eigh round-off
+    twist = math.radians(1.5)
+    twisted = fa.make_hale_aircraft(n_modes=ac.n_modes, wing_twist=lambda eta: np.full_like(eta, twist))
+    data = ac.data.replace(**{"geometry.wing_incidence": ac.data["geometry.wing_incidence"] + twist})
+    reference = fa.make_hale_aircraft(data, n_modes=ac.n_modes)
+    t1, t2 = fa.trim_aircraft(twisted, 80.0, 2000.0), fa.trim_aircraft(reference, 80.0, 2000.0)
+    assert t1.alpha == pytest.approx(t2.alpha, abs=1e-12) and t1.alpha != pytest.approx(
+        fa.trim_aircraft(ac, 80.0, 2000.0).alpha, abs=1e-4)
+    with pytest.raises(ValueError, match="spar_wall .* outside"):
+        fa.make_hale_aircraft(n_modes=2, spar_wall=lambda eta: np.full_like(eta, 5.0))
+    with pytest.raises(ValueError, match="wing_twist must return"):
+        fa.make_hale_aircraft(n_modes=2, wing_twist=lambda eta: 0.0)
