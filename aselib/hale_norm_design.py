@@ -281,6 +281,36 @@ def closed_loop_system(model, K, design: GeneralizedPlant, weights: HaleDesignWe
     return ClosedLoop(ct.ss(A, B, C, D), out, len(xi))
 
 
+def simulate_cases(simulation_model: Callable, gains: dict, design: GeneralizedPlant, weights: HaleDesignWeights,
+                   feedback: dict, span: "SpanwiseStress", cases: Sequence, *, altitude_command: float,
+                   gust_amplitude: float, gust_length: float, gust_start: float) -> dict:
+    """The responses of slides 59-64 (and 76): for each case (kind, V, duration, dt), kind "maneuver" (an altitude
+    step of `altitude_command` m at t = 0) or "gust" (a 1-cos gust of `gust_amplitude` m/s and `gust_length` m,
+    starting at `gust_start` s), and each controller of `gains` (u = K x or K y, `feedback[name]`, designed on
+    `design`), the closed loop around simulation_model(V). Returns {(kind, V, name): response}, each response the
+    ClosedLoop.simulate dict plus "max_stress": the spanwise maximum over time of |sigma_trim(y) + dsigma(y, t)|."""
+    from .gusts import one_minus_cosine_gust_by_length
+
+    responses = {}
+    for kind, V, T, dt in cases:
+        if kind not in ("maneuver", "gust"):
+            raise ValueError(f"case kind must be 'maneuver' or 'gust', got {kind!r}")
+        model = simulation_model(V)
+        t = np.arange(0.0, T + dt / 2, dt)
+        trim_stress = span.stress(model.trim.xi)
+        for name, K in gains.items():
+            loop = closed_loop_system(model, K, design, weights, feedback[name])
+            if kind == "maneuver":
+                r = loop.simulate(t, ref_altitude=np.where(t >= 0, altitude_command, 0.0))
+            else:
+                r = loop.simulate(t, gust=one_minus_cosine_gust_by_length(V * t, gust_amplitude, gust_length,
+                                                                           V * gust_start))
+            xi = np.vstack([r[f"xi_{i + 1}"] for i in range(loop.n_modes)])
+            r["max_stress"] = np.abs(trim_stress[:, None] + span.stress(xi)).max(axis=1)
+            responses[(kind, V, name)] = r
+    return responses
+
+
 # -- spanwise stress ------------------------------------------------------------------------------------------------
 @dataclass
 class SpanwiseStress:

@@ -93,7 +93,6 @@ from aselib import norm_lmi_checks as ck
 from aselib import dscaling, speed_lft
 from aselib.flexible_aircraft import build_hale_model, make_hale_aircraft
 from aselib.generalized_plant import balancing_scaling
-from aselib.gusts import one_minus_cosine_gust_by_length
 from aselib.lmi import LmiError
 from aselib.datafile import load_parameters
 from aselib.outputs import NotebookOutputs
@@ -474,21 +473,8 @@ span = hd.spanwise_stress_modal(ac_sim)
 half_span = ac_sim.data["geometry.wing_span"] / 2
 cases = [("maneuver", V, maneuver_duration, maneuver_dt) for V in maneuver_speeds] + \
         [("gust", V, gust_duration, gust_dt) for V in gust_speeds]
-responses = {}
-for kind, V, T, dt in cases:
-    model = simulation_model(V)
-    t = np.arange(0.0, T + dt / 2, dt)
-    trim_stress = span.stress(model.trim.xi)
-    for name, k in K.items():
-        cl = hd.closed_loop_system(model, k, P0, weights, FEEDBACK[name])
-        if kind == "maneuver":
-            r = cl.simulate(t, ref_altitude=np.where(t >= 0, h_cmd, 0.0))
-        else:
-            gust = one_minus_cosine_gust_by_length(V * t, gust_amp, gust_length, V * gust_t0)
-            r = cl.simulate(t, gust=gust)
-        xi = np.vstack([r[f"xi_{i + 1}"] for i in range(n_sim)])
-        r["max_stress"] = np.abs(trim_stress[:, None] + span.stress(xi)).max(axis=1)
-        responses[(kind, V, name)] = r
+responses = hd.simulate_cases(simulation_model, K, P0, weights, FEEDBACK, span, cases, altitude_command=h_cmd,
+                              gust_amplitude=gust_amp, gust_length=gust_length, gust_start=gust_t0)
 
 
 def stable_at(name, V):
