@@ -72,3 +72,21 @@ design:
   initial_thickness: {value: 0.05, unit: m, assumption: "uniform starting wall, feasible at the baseline"}
   optimizer_tol: {value: 1.0e-6, unit: "-", assumption: "SLSQP accuracy (scaled objective)"}
   optimizer_maxiter: {value: 200, unit: "-", assumption: "SLSQP iteration limit (converges in far fewer)"}
+
+dynamics:
+  maneuver_altitude_command: {value: 100.0, unit: m, assumption: "notebook 04's altitude step (data/04,
+    manoeuvre.altitude_command), flown by each optimum's controllers in the slide-76 time histories; the talk prints
+    no command, and slide 76's altitude axis (1800-3000 m) suggests a larger climb than this"}
+  maneuver_duration: {value: 40.0, unit: s, assumption: "as notebook 04 (the time axes of slides 59 and 63)"}
+  maneuver_step: {value: 0.02, unit: s, assumption: "output step of the linear manoeuvre simulation, as notebook 04"}
+  gust_length_chords: {value: 25.0, unit: "-", source: "1-cos gust of gradient distance 12.5 mean chords: the gust
+    shape behind Pratt's load factor (Pratt & Walker, NACA Report 1206, 1954), with loads.gust_velocity as its
+    equivalent airspeed (true airspeed U_de / sqrt(sigma) in the simulation)"}
+  gust_duration: {value: 10.0, unit: s, assumption: "window of the gust simulation, as notebook 04"}
+  gust_step: {value: 0.005, unit: s, assumption: "output step of the linear gust simulation, as notebook 04"}
+  gust_start_time: {value: 0.5, unit: s, assumption: "the gust front reaches the wing 0.5 s in, as notebook 04"}
+  stress_weight_factor_on: {value: 100.0, unit: "-", assumption: "the ON controller's rho_s is this factor times
+    notebook 04's (data/04 weights.rho_stress): with 04's value the mixed H2/Hg design lowers the ON wing's
+    manoeuvre stress peak by 4 % only; 100 is the smallest of 1, 10, 100, 1000 (the notebook's sweep table) that
+    brings it to the wing's allowable sigma_ult / 1.5, a controller design choice made on the ON optimum
+    (2026-12-18), not a fit to a published number"}

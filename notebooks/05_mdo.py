@@ -14,7 +14,8 @@
 # **What is reproduced.** Slides 65–77 of the talk (seed `000_4c1945a880944a48.txt`): the pieces of the MDA of
 # slide 66 shown one by one — the ERA reduced-order model (slide 68), the co-rotational beam (slides 69–72), the
 # aerostructural trim (slide 73) — then the optimisation of the HALE wing with the load alleviation controller OFF
-# and ON (slide 74), the thickness and twist distributions (slide 75) and the stress envelopes (slide 76).
+# and ON (slide 74), the thickness and twist distributions (slide 75), the stress envelopes (slide 76), and the
+# time histories of slide 76 (each optimum rebuilt as a flexible aircraft and flown by notebook 04's controllers).
 #
 # **The source's claims** (slide 74): with load alleviation the optimum wing is 14.5 % smaller (219.18 → 191.47 m²),
 # 41.5 % lighter (13,378 → 7,817 kg) and has a 21.7 % higher endurance factor (31.90 → 38.83), at about the same
@@ -57,8 +58,10 @@ era_samples = 1000                     # Markov parameters used by ERA
 era_tol = 1.0e-7                       # ERA order: Hankel singular values above era_tol * the largest
 beam_elements = 20                     # co-rotational benchmark: elements of the cantilever
 elastica_loads = [1.0, 2.0, 5.0, 10.0] # tip-load parameters P L^2 / EI of the elastica benchmark
+rho_stress_factors = [1.0, 10.0, 100.0, 1000.0]   # ON controller's stress weight / notebook 04's, swept (slide 76)
 
 # %%
+import dataclasses
 import time
 
 import control as ct
@@ -68,7 +71,11 @@ import numpy as np
 from aselib import corotational_beam as cb
 from aselib import era
 from aselib import flexible_aircraft as fa
+from aselib import hale_norm_design as hd
 from aselib import mdo
+from aselib import mdo_dynamics as md
+from aselib.atmosphere import isa
+from aselib.datafile import load_parameters
 from aselib.outputs import PAPER_DIR, NotebookOutputs
 from aselib.provenance import load_all_paper_values
 
@@ -367,12 +374,11 @@ for rid in ("mdo.flying_wing.power_reduction_pct", "mdo.flying_wing.structural_w
 # %% [markdown]
 # ## 6. Thickness and twist distributions (slide 75) and stress envelopes (slide 76)
 #
-# Slide 76's envelopes are peak stresses from simulated gust and manoeuvre responses; ours are the static stresses
-# at the Pratt gust and limit manoeuvre load factors (alleviated ON). Both optima are sized to be fully stressed at
-# their own load (the manoeuvre constraint is active), so the two envelopes nearly coincide: the controller's effect
-# shows in the load factor of each curve, and the ON wing spends it on a longer span rather than a thinner spar. The time histories of slide 76 (load factor
-# during a manoeuvre, altitude during a climb between about 1800 and 3000 m) are not simulated: the reduced-load
-# route has no time response, and the manoeuvre command is not printed.
+# First the static envelopes of the optimisation itself: the stresses at the Pratt gust and limit manoeuvre load
+# factors (alleviated ON). Both optima are sized to be fully stressed at their own load (the manoeuvre constraint
+# is active), so the two envelopes nearly coincide: the controller's effect shows in the load factor of each curve,
+# and the ON wing spends it on a longer span rather than a thinner spar. Slide 76's own envelopes come from
+# simulated responses: they follow in section 6b.
 
 # %%
 fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
@@ -416,7 +422,8 @@ plt.show()
 # %%
 both = np.r_[off.thickness, on.thickness]
 tw = np.r_[off.twist, on.twist]
-axis_note = "figure axis limit of the source vs the extreme of our plotted distributions (OFF and ON)"
+axis_note = ("figure axis limit of the source vs the extreme of our plotted distributions (OFF and ON; for the "
+             "stresses the static envelopes of section 6, the simulated ones of section 6b being mdo.dynamic.*)")
 for rid, value in (("mdo.spar_thickness.axis_min", both.min()), ("mdo.spar_thickness.axis_max", both.max()),
                    ("mdo.twist.axis_min", tw.min()), ("mdo.twist.axis_max", tw.max()),
                    ("mdo.gust_stress_max.axis_max", max(off.point("gust").vonmises.max(),
@@ -432,10 +439,184 @@ for rid, value in (("mdo.spar_thickness.axis_min", both.min()), ("mdo.spar_thick
                   "the source's allowable is not printed (its axis stops at 300 MPa)"}.get(rid, "twist is set by "
                   "the induced-drag / root-bending trade of our model")
         out.result(rid, value, sv.unit, status="differs", note=axis_note + "; " + reason)
-for rid in ("mdo.maneuver_load_factor.axis_min", "mdo.maneuver_load_factor.axis_max", "mdo.altitude.axis_min",
-            "mdo.altitude.axis_max"):
-    out.result(rid, None, paper[rid].unit, status="not-reproducible",
-               note="time history of slide 76 not simulated (reduced-load route; the manoeuvre command is not printed)")
+
+# %% [markdown]
+# ## 6b. Time histories of slide 76: each optimum flown in a manoeuvre and a gust
+#
+# A dynamic model of each optimised wing: notebook 02's flexible aircraft rebuilt with the optimum's span, area,
+# wing mass, spar wall and twist (`aselib.mdo_dynamics.design_aircraft`; the spar tube takes the optimisation's
+# radius). Each is flown at 80 m/s by notebook 04's state-feedback controllers, designed on its own model:
+# **OFF** is the H2 tracking controller (no stress term: no load alleviation), **ON** the mixed H2/Hg controller
+# (tracking plus the energy-to-peak norm of the root stress), with the stress weight rho_s raised above notebook
+# 04's (data file `dynamics.stress_weight_factor_on`: the sweep below shows why). The manoeuvre is notebook 04's
+# 100 m altitude step; the gust a 1-cos of Pratt's shape, 25 mean chords long, at the optimisation's 50 ft/s EAS.
+# The envelopes are the spanwise maxima over time of the bending stress |sigma_trim + dsigma| at the spar's outer
+# fibre (notebook 04's convention; the optimisation's von Mises stress adds torsion, which is small here).
+#
+# This is a check of the reduced-load route, not part of the optimisation: the wings were sized with the load
+# reduction r assumed, and here a real controller has to deliver it.
+
+# %%
+dyn = load_parameters(mdo.DATA_FILE)
+design04 = load_parameters(hd.DESIGN_FILE)
+weights04 = hd.HaleDesignWeights.from_file()
+n_syn, n_sim = int(design04.si("synthesis_model.n_modes")), int(design04.si("simulation_model.n_modes"))
+V_cruise, h_cruise = cfg_off.speed, cfg_off.altitude
+sigma_density = cfg_off.atmosphere.density / isa(0.0).density
+gust_tas = cfg_off.gust_velocity / np.sqrt(sigma_density)
+h_step = dyn.si("dynamics.maneuver_altitude_command")
+factor_on = dyn.si("dynamics.stress_weight_factor_on")
+
+
+def fly(state, rho_factor):
+    """Design the OFF and ON controllers on one optimum and simulate the manoeuvre and the gust."""
+    ac_syn = md.design_aircraft(state, cfg_off, n_modes=n_syn)
+    ac_sim = md.design_aircraft(state, cfg_off, n_modes=n_sim)
+    weights = dataclasses.replace(weights04, rho_stress=weights04.rho_stress * rho_factor)
+    synthesis = fa.build_hale_model(V_cruise, h_cruise, n_syn, "unified", aircraft=ac_syn, aero="quasi_steady",
+                                    gust_delay=False)
+    controllers = md.design_controllers(synthesis, weights)
+    gains = dict(controllers.gains)
+    gains[FIXED] = np.zeros_like(gains[md.LOAD_ALLEVIATION_OFF])      # controls held at trim
+    feedback = {name: "state" for name in gains}
+
+    def simulation_model(V):
+        return fa.build_hale_model(V, h_cruise, n_sim, "unified", aircraft=ac_sim, aero="jones", gust_delay=True)
+
+    span = hd.spanwise_stress_modal(ac_sim)
+    mean_chord = state.S_planform / state.design.span
+    cases = [("maneuver", V_cruise, dyn.si("dynamics.maneuver_duration"), dyn.si("dynamics.maneuver_step")),
+             ("gust", V_cruise, dyn.si("dynamics.gust_duration"), dyn.si("dynamics.gust_step"))]
+    responses = hd.simulate_cases(simulation_model, gains, controllers.plant, weights, feedback, span, cases,
+                                  altitude_command=h_step,
+                                  gust_amplitude=gust_tas,
+                                  gust_length=dyn.si("dynamics.gust_length_chords") * mean_chord,
+                                  gust_start=dyn.si("dynamics.gust_start_time"))
+    poles = {name: hd.closed_loop_poles(K, controllers.plant, hd.hale_design_plant(simulation_model(V_cruise),
+                                                                                   weights))
+             for name, K in controllers.gains.items()}
+    return dict(aircraft=ac_sim, span=span, responses=responses, poles=poles)
+
+
+def peak(flight, kind, name):
+    return float(flight["responses"][(kind, V_cruise, name)]["max_stress"].max())
+
+
+def peak_elevator_deg(flight, kind, name):
+    return float(np.degrees(np.abs(flight["responses"][(kind, V_cruise, name)]["elevator"]).max()))
+
+
+OFF_LAW, ON_LAW, FIXED = md.LOAD_ALLEVIATION_OFF, md.LOAD_ALLEVIATION_ON, "controls fixed"
+rows = []
+for f in rho_stress_factors:
+    fl = fly(on, f)
+    climb = fl["responses"][("maneuver", V_cruise, ON_LAW)]["altitude"][-1]
+    rows.append([f, peak(fl, "maneuver", ON_LAW) / 1e6, peak(fl, "maneuver", OFF_LAW) / 1e6,
+                 peak(fl, "gust", ON_LAW) / 1e6, climb])
+out.table("on_controller_stress_weight", ["rho_s / rho_s(04)", "manoeuvre peak, ON law (MPa)",
+                                          "manoeuvre peak, OFF law (MPa)", "gust peak, ON law (MPa)",
+                                          "climb reached in the window (m)"], rows, digits=4,
+          caption=f"The ON wing flown by the mixed controller for several stress weights (allowable "
+                  f"{on.sigma_allow / 1e6:.0f} MPa)")
+flights = {"OFF": fly(off, factor_on), "ON": fly(on, factor_on)}
+for label, fl in flights.items():
+    worst = max(float(np.max(p.real)) for p in fl["poles"].values())
+    print(f"{label} wing: slowest closed-loop pole {worst:.2e} 1/s; wing mass (dynamic model) "
+          f"{fl['aircraft'].wing_mass:.0f} kg")
+print(f"{time.perf_counter() - t_start:.1f} s so far")
+
+# %% [markdown]
+# The figure in slide 76's layout. Manoeuvre: each wing with its own controller (OFF wing, OFF law; ON wing, ON
+# law). Gust: each wing with its controls held at trim, because both of notebook 04's state-feedback laws answer
+# this gust with elevator deflections of tens to hundreds of degrees (table below): they are tracking laws, tuned
+# on a 5 m/s gust at most, and without actuator limits their linear closed loops are meaningless here. The
+# envelopes' sawtooth is the stepped spar: OpenAeroStruct's wall is constant over each of its elements, so the
+# stress peaks at each step's inboard end.
+
+# %%
+fig, axes = plt.subplots(2, 2, figsize=(9, 6.4))
+arrays = {}
+for label, law, style in (("OFF", OFF_LAW, "--"), ("ON", ON_LAW, "-")):
+    fl = flights[label]
+    st = off if label == "OFF" else on
+    m, g = fl["responses"][("maneuver", V_cruise, law)], fl["responses"][("gust", V_cruise, FIXED)]
+    eta = fl["span"].y / (st.design.span / 2)
+    axes[0, 0].plot(m["t"], 1 + m["load_factor"], style, label=f"Load alleviation: {label}")
+    axes[1, 0].plot(m["t"], h_cruise + m["altitude"], style)
+    axes[0, 1].plot(eta, g["max_stress"], style + "o", ms=3, label=f"{label} wing, controls fixed")
+    axes[1, 1].plot(eta, m["max_stress"], style + "o", ms=3)
+    tag = label.lower()
+    arrays.update({"t_maneuver": m["t"], f"load_factor_{tag}": 1 + m["load_factor"],
+                   f"altitude_{tag}": h_cruise + m["altitude"], f"eta_{tag}": eta,
+                   f"gust_max_stress_{tag}": g["max_stress"], f"maneuver_max_stress_{tag}": m["max_stress"]})
+for ax in (axes[0, 1], axes[1, 1]):
+    ax.axhline(on.sigma_allow, color="k", lw=0.8, ls=":", label="allowable sigma_ult / 1.5")
+    ax.set_xlabel("span position y / (b/2)")
+axes[0, 0].set_ylabel("Load factor (g)")
+axes[1, 0].set_ylabel("Altitude (m)")
+axes[1, 0].set_xlabel("time (s)")
+axes[0, 1].set_ylabel("Gust sigma_max (Pa)")
+axes[1, 1].set_ylabel("Maneuver sigma_max (Pa)")
+axes[0, 0].legend(fontsize=8)
+axes[0, 1].legend(fontsize=8)
+fig.suptitle(f"Slide 76 layout: {h_step:g} m climb; {gust_tas:.1f} m/s (TAS) 1-cos gust of 25 mean chords; "
+             f"{V_cruise:g} m/s")
+fig.tight_layout()
+out.figure(fig, "slide76_time_histories", **arrays)
+plt.show()
+
+rows = []
+for label, fl in flights.items():
+    st = off if label == "OFF" else on
+    for law in (OFF_LAW, ON_LAW, FIXED):
+        m, g = fl["responses"][("maneuver", V_cruise, law)], fl["responses"][("gust", V_cruise, law)]
+        flies = law != FIXED          # with the controls fixed there is no manoeuvre
+        rows.append([f"{label} wing", law,
+                     float(1 + m["load_factor"].max()) if flies else "", float(m["altitude"][-1]) if flies else "",
+                     peak(fl, "maneuver", law) / 1e6 if flies else "", float(1 + g["load_factor"].max()),
+                     peak(fl, "gust", law) / 1e6, peak_elevator_deg(fl, "gust", law)])
+    rows.append([f"{label} wing", "Pratt (static, the optimisation's gust point)", "", "", "", st.n_gust,
+                 st.point("gust").vonmises.max() / 1e6, ""])
+out.table("dynamic_peaks", ["design", "controller", "manoeuvre n max (g)", "climb reached (m)",
+                            "manoeuvre peak stress (MPa)", "gust n max (g)", "gust peak stress (MPa)",
+                            "gust peak elevator (deg)"], rows, digits=4,
+          caption=f"Peaks of the slide-76 responses (allowable {on.sigma_allow / 1e6:.0f} MPa; the Pratt row's "
+                  f"stress is the optimisation's von Mises stress at its gust load factor, without alleviation "
+                  f"on the OFF wing and alleviated on the ON wing)")
+reduction = 1 - peak(flights["ON"], "maneuver", ON_LAW) / peak(flights["ON"], "maneuver", OFF_LAW)
+out.result("mdo.dynamic.maneuver_stress_reduction_on_wing", 100 * reduction, "%",
+           note=f"ON law against OFF law on the ON wing, manoeuvre peak stress; the optimisation assumed "
+                f"r = {cfg_on.maneuver_reduction:g} of the load above 1 g")
+for label, fl in flights.items():
+    law = OFF_LAW if label == "OFF" else ON_LAW
+    out.result(f"mdo.dynamic.maneuver_peak_stress.{label.lower()}", peak(fl, "maneuver", law) / 1e6, "MPa",
+               note=f"{label} wing, {law}; allowable {on.sigma_allow / 1e6:.0f} MPa")
+    out.result(f"mdo.dynamic.gust_peak_stress.{label.lower()}", peak(fl, "gust", FIXED) / 1e6, "MPa",
+               note=f"{label} wing, controls fixed, Pratt-shaped gust; allowable {on.sigma_allow / 1e6:.0f} MPa")
+    out.result(f"mdo.dynamic.gust_peak_load_factor.{label.lower()}",
+               float(1 + fl["responses"][("gust", V_cruise, FIXED)]["load_factor"].max()), "g",
+               note=f"{label} wing, controls fixed; Pratt's static value {(off if label == 'OFF' else on).n_gust:.3g}")
+
+# figure-level comparison with slide 76's axes (notebook 04's convention: inside the axis range is all an axis
+# limit can say)
+curves = {"maneuver_load_factor": [arrays[f"load_factor_{t}"] for t in ("off", "on")],
+          "altitude": [arrays[f"altitude_{t}"] for t in ("off", "on")]}
+for quantity, ys in curves.items():
+    lo, hi = min(float(y.min()) for y in ys), max(float(y.max()) for y in ys)
+    a_lo, a_hi = paper[f"mdo.{quantity}.axis_min"].value, paper[f"mdo.{quantity}.axis_max"].value
+    inside = a_lo <= lo and hi <= a_hi
+    for which, value in (("axis_min", lo), ("axis_max", hi)):
+        rid = f"mdo.{quantity}.{which}"
+        note = (f"figure-level: our curves (OFF and ON wings, own controllers) span [{lo:.4g}, {hi:.4g}], slide "
+                f"axis [{a_lo:.4g}, {a_hi:.4g}]; ")
+        if inside:
+            out.result(rid, value, paper[rid].unit, status="not-reproducible",
+                       note=note + "inside the slide's axis range; an axis limit is not a computed value and the "
+                                   "manoeuvre command is not printed")
+        else:
+            out.result(rid, value, paper[rid].unit, status="differs",
+                       note=note + "outside the slide's axis range" + (" (our 100 m climb is far smaller than the "
+                                                                       "slide's)" if quantity == "altitude" else ""))
 
 # %% [markdown]
 # ## 7. Sweep of the load reduction r
@@ -529,11 +710,22 @@ print(f"computation time {time.perf_counter() - t_start:.1f} s (OFF {t_off:.1f} 
 #   exceeds). With the planform fixed, the same controller saves 24 % of the spar mass: the free optimum spends most
 #   of the structural saving on span. The source's endurance-factor gain would need a 47 % higher cruise C_L ON,
 #   which its own table cannot give at one flight condition.
-# * Not done: the controller synthesis inside the loop (slide 66 step 5, hence q_elastic/q_rigid), the time
-#   histories of slide 76 (load factor, altitude), the unsteady panel aerodynamics, and the co-rotational beam inside
-#   the aerostructural loop: OpenAeroStruct's beam is linear, yet the optima deflect about 26 % (OFF) and 31 % (ON)
-#   of the semispan at the limit manoeuvre — the regime where the source's co-rotational beam matters, so the
-#   manoeuvre stresses carry a geometric-nonlinearity error not quantified here.
+# * Slide 76, flown (section 6b). Rebuilt as flexible aircraft (the two structural models agree on the wing mass
+#   to 0.001 %) and flown through notebook 04's 100 m climb by its H2 tracking law, both optima pull about 2.8 g,
+#   beyond the 2.5 g they were sized for: the OFF wing peaks at 467 MPa against its 381 MPa allowable. The ON wing,
+#   sized for loads reduced by r = 0.31, needs its controller: the H2/Hg law with the stress weight raised 100-fold
+#   over notebook 04's holds it at the allowable (-31 % against H2 on the same wing). That 31 % is where the weight
+#   was set (the smallest factor of the sweep reaching the allowable), not an independent confirmation of r; with
+#   notebook 04's own weight the reduction is 4 %. In the Pratt-shaped design gust (50 ft/s EAS, 25 chords) neither
+#   of 04's state-feedback laws is usable (elevator demands of 50-245 deg in the linear loop); with the controls held
+#   both wings exceed the allowable (OFF by 2 %, ON by 14 %: the ON wing was credited with gust alleviation these
+#   laws do not give), and the dynamic load factor is 7-12 % above Pratt's static one. So the dynamic check supports
+#   the ON design in the manoeuvre, with a retuned controller, and not in the gust.
+# * Not done: the controller synthesis inside the loop (slide 66 step 5, hence q_elastic/q_rigid), a gust-load
+#   alleviation law for the design gust (notebook 03's MPC on each optimum), the unsteady panel aerodynamics, and
+#   the co-rotational beam inside the aerostructural loop: OpenAeroStruct's beam is linear, yet the optima deflect
+#   about 26 % (OFF) and 31 % (ON) of the semispan at the limit manoeuvre — the regime where the source's
+#   co-rotational beam matters, so the manoeuvre stresses carry a geometric-nonlinearity error not quantified here.
 
 # %%
 out.finish()

@@ -1,0 +1,82 @@
+"""Flight dynamics of an optimised wing (notebook 05, slide 76): the flexible HALE aircraft of notebook 02 rebuilt
+with the span, area, spar wall and twist of an OpenAeroStruct optimum, flown by notebook 04's controllers.
+
+The optimisation (aselib.mdo) sizes the wing statically; slide 76 shows time histories (load factor, altitude) and
+stress envelopes of the OFF and ON designs in a manoeuvre and a gust. They need a dynamic model of each optimum:
+
+* :func:`design_aircraft`: aselib.hale_structure.make_hale_aircraft with the optimum's span, planform area, wing
+  mass (the rest of the aircraft is the optimisation's fixed mass), its spar wall (piecewise constant per
+  OpenAeroStruct element) and twist (linear between its mesh nodes), and the spar tube radius of the optimisation
+  (OpenAeroStruct's tube fills the section depth, r = (t/c) c / 2, where notebook 02's tube is 13.97 % deep);
+* :func:`design_controllers`: for one design, notebook 04's "H2" tracking controller (no stress weight: load
+  alleviation OFF; the exact LQR optimum of the tracking channel) and its nominal mixed H2/Hg controller
+  (tracking plus the Hg norm of the root stress: load alleviation ON), both by state feedback at one speed.
+
+The responses themselves are aselib.hale_norm_design.simulate_cases, as in notebook 04.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import hale_norm_design as hd
+from . import norm_lmi
+from .generalized_plant import GeneralizedPlant, unscale_gain
+from .hale_data import AircraftData, load_aircraft_data
+from .hale_structure import HaleAircraft, make_hale_aircraft
+from .mdo import MDOConfig, WingState
+from .norm_lmi_checks import h2_state_feedback_riccati, riccati_coordinates
+
+LOAD_ALLEVIATION_OFF = "OFF: H2 (tracking)"
+LOAD_ALLEVIATION_ON = "ON: H2/Hg (tracking + stress)"
+
+
+def design_aircraft(state: WingState, cfg: MDOConfig, n_modes: int = 6,
+                    data: AircraftData | None = None) -> HaleAircraft:
+    """The notebook-02 aircraft with the wing of `state` (an analysed or optimised design of aselib.mdo)."""
+    data = load_aircraft_data() if data is None else data
+    half = state.design.span / 2
+    edges = np.asarray(state.y_nodes, dtype=float) / half           # root (0) -> tip (1)
+    wall = np.asarray(state.thickness, dtype=float)                   # per element, root -> tip
+    twist = np.radians(np.asarray(state.twist, dtype=float))          # at the nodes, root -> tip
+    if edges.shape != (wall.size + 1,) or twist.shape != edges.shape or abs(edges[0]) > 1e-9:
+        raise ValueError("state: y_nodes (root to tip), thickness per element and twist per node do not match")
+
+    def spar_wall(eta):
+        element = np.clip(np.searchsorted(edges, eta, side="right") - 1, 0, wall.size - 1)
+        return wall[element]
+
+    def wing_twist(eta):
+        return np.interp(eta, edges, twist)
+
+    changes = {"geometry.wing_span": state.design.span, "geometry.wing_area": state.S_planform,
+               "mass.design_mass": cfg.fixed_mass + state.wing_mass,
+               "airfoil.spar_thickness_to_chord": cfg.t_over_c, "sizing.spar_radius_fraction": 1.0}
+    return make_hale_aircraft(data.replace(**changes), n_modes=n_modes, spar_wall=spar_wall, wing_twist=wing_twist)
+
+
+@dataclass
+class DesignControllers:
+    """The two state-feedback controllers of one design at one speed, on the physical states of `plant`."""
+
+    plant: GeneralizedPlant
+    gains: dict                  # name -> K (u = K x)
+    levels: dict                 # name -> the design's objective (H2 norm, or the mixed objective)
+
+    @property
+    def feedback(self) -> dict:
+        return {name: "state" for name in self.gains}
+
+
+def design_controllers(synthesis_model, weights: hd.HaleDesignWeights, solver: str = "CLARABEL") -> DesignControllers:
+    """OFF: the H2 optimum of the tracking channel (Riccati, exact); ON: the mixed objective rho_t alpha_H2(tracking)
+    + rho_s alpha_Hg(stress) of notebook 04 (aselib.norm_lmi, in the Riccati coordinates of the tracking channel,
+    where the LMIs are well conditioned), on the weighted plant of `synthesis_model` (a HaleModel)."""
+    plant = hd.hale_design_plant(synthesis_model, weights)
+    h2 = h2_state_feedback_riccati(plant, "tracking")
+    T = riccati_coordinates(plant, "tracking")
+    mixed = norm_lmi.synthesize(plant.transform_states(T), hd.mixed_specs(weights), solver=solver,
+                                accept_inaccurate=True)
+    return DesignControllers(plant, {LOAD_ALLEVIATION_OFF: h2.K, LOAD_ALLEVIATION_ON: unscale_gain(mixed.K, T)},
+                             {LOAD_ALLEVIATION_OFF: h2.level, LOAD_ALLEVIATION_ON: mixed.objective})

@@ -1,0 +1,75 @@
+"""The dynamic model of an optimised wing (aselib.mdo_dynamics, slide 76): two independent structural models of the
+same wing agree, and the two controllers are what they claim to be."""
+import numpy as np
+import pytest
+
+from aselib import hale_norm_design as hd
+from aselib import mdo
+from aselib import mdo_dynamics as md
+from aselib import norm_lmi
+from aselib.flexible_aircraft import build_hale_model
+from aselib.generalized_plant import GeneralizedPlant
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return mdo.MDOConfig.from_file()
+
+
+@pytest.fixture(scope="module")
+def tapered_state(cfg):
+    """The baseline planform with a tapering wall and twist (not a constant: exercises the element mapping)."""
+    design = mdo.WingDesign(cfg.span0 * 1.05, 0.95, np.array([-3.0, -1.0, 0.5, 0.0]),
+                            np.array([0.01, 0.02, 0.035, 0.05]))
+    return mdo.analyse(cfg, design)
+
+
+def test_wing_of_the_dynamic_model_is_the_optimisation_s_wing(cfg, tapered_state):
+    """Span, area and the wing mass, computed independently by OpenAeroStruct (tube elements) and by notebook 02's
+    beam (its own tube sections and non-structural masses), agree; the walls are those of the elements."""
+    st = tapered_state
+    ac = md.design_aircraft(st, cfg, n_modes=4)
+    assert ac.data["geometry.wing_span"] == pytest.approx(st.design.span)
+    assert ac.wing.area == pytest.approx(st.S_planform, rel=1e-9)
+    assert ac.wing_mass == pytest.approx(st.wing_mass, rel=1e-3)
+    assert ac.mass == pytest.approx(cfg.fixed_mass + st.wing_mass, rel=1e-9)
+    half = st.design.span / 2
+    mid = 0.5 * (ac.wing.y_edges[:-1] + ac.wing.y_edges[1:])
+    element = np.searchsorted(st.y_nodes / half, np.abs(mid) / half) - 1
+    np.testing.assert_allclose(ac.wall, st.thickness[element])
+    root_strip = np.argmin(np.abs(mid))
+    tip_strip = np.argmax(np.abs(mid))
+    assert ac.wing.incidence[tip_strip] - ac.wing.incidence[root_strip] < np.radians(-1.0)   # washed out
+
+
+def test_off_law_is_the_h2_optimum_and_on_law_trades_tracking_for_stress(cfg, tapered_state):
+    """OFF is the tracking channel's H2 optimum, so the ON law's tracking H2 norm (computed from its closed loop)
+    cannot be lower; both loops are stable; the ON law lowers the stress channel's energy-to-peak norm."""
+    import control as ct
+
+    ac = md.design_aircraft(tapered_state, cfg, n_modes=4)
+    weights = hd.HaleDesignWeights.from_file()
+    model = build_hale_model(80.0, 2000.0, 4, "unified", aircraft=ac, aero="quasi_steady", gust_delay=False)
+    ctl = md.design_controllers(model, weights)
+    P: GeneralizedPlant = ctl.plant
+
+    def closed(K, channel):
+        Bw, Cz, Dzw, Dzu = P.channel(channel)
+        return ct.ss(P.A + P.B_u @ K, Bw, Cz + Dzu @ K, Dzw)
+
+    norms = {}
+    for name, K in ctl.gains.items():
+        tracking = closed(K, "tracking")
+        assert np.max(np.linalg.eigvals(tracking.A).real) < 0
+        norms[name] = ct.norm(tracking, 2)       # python-control, independent of the synthesis
+        norms[name, "hg"] = norm_lmi.hg_norm(closed(K, "stress"))
+    off, on = md.LOAD_ALLEVIATION_OFF, md.LOAD_ALLEVIATION_ON
+    assert norms[off] == pytest.approx(ctl.levels[off], rel=1e-6)
+    assert norms[on] >= norms[off] * (1 - 1e-9)
+    assert norms[on, "hg"] < norms[off, "hg"]
+
+
+def test_simulate_cases_names_an_unknown_case_kind():
+    with pytest.raises(ValueError, match="case kind must be 'maneuver' or 'gust', got 'climb'"):
+        hd.simulate_cases(lambda V: None, {}, None, None, {}, None, [("climb", 80.0, 1.0, 0.1)],
+                          altitude_command=1.0, gust_amplitude=1.0, gust_length=1.0, gust_start=0.0)
