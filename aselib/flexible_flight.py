@@ -440,13 +440,19 @@ class FlexibleAircraftBase:
         return float(self.root_EI * (eps[self.root_moment_strain] - self.beam.eps0[self.root_moment_strain]))
 
     # -- free-free structure ------------------------------------------------------------------------------------
+    def structural_mass_matrix(self, eps=None) -> np.ndarray:
+        """M(eps) of zeta = (free strain rates, free twist components of B): the structure's and lumped masses'
+        sum_k Jf_k^T M_k Jf_k, without the apparent mass of the air (the kinetic energy is 1/2 zeta^T M zeta)."""
+        eps = self.beam.eps0 if eps is None else np.asarray(eps)
+        _, Jf = self._kin(eps[None])
+        s = self._ms
+        return np.einsum("kai,kac,kcj->ij", Jf[0, s], self._Mb, Jf[0, s])
+
     def free_free_modes(self, n_modes: int = 12) -> FreeFreeModes:
         """Vibration of the free-free aircraft in vacuo about the undeformed state: M(eps0) with the rigid-body
         columns of B, stiffness blockdiag(K, 0): the rigid-body modes come out at zero frequency (three symmetric
         ones, fore-aft, plunge and pitch, in the half model; six in the whole aircraft)."""
-        H, Jf = self._kin(self.beam.eps0[None])
-        s = self._ms
-        M = np.einsum("kai,kac,kcj->ij", Jf[0, s], self._Mb, Jf[0, s])
+        M = self.structural_mass_matrix()
         K = linalg.block_diag(self._K, np.zeros((self.nrb, self.nrb)))
         w2 = np.sort(linalg.eigh(K, M, eigvals_only=True))
         freq = np.sign(w2) * np.sqrt(np.abs(w2))

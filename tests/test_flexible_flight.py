@@ -140,9 +140,7 @@ def test_free_flight_without_air_or_gravity_conserves_energy_and_inertial_moment
 
     def invariants(x):
         eps = m.full_strains(x[ix["q"]])
-        _, Jf = m._kin(eps[None])
-        s = m._ms
-        M = np.einsum("kai,kac,kcj->ij", Jf[0, s], m._Mb, Jf[0, s])
+        M = m.structural_mass_matrix(eps)
         zeta = np.r_[x[ix["qd"]], x[ix["beta"]]]
         p = M @ zeta
         d = (eps - m.beam.eps0)[m.free]

@@ -73,9 +73,7 @@ def test_differential_elevons_roll_the_aircraft_the_right_way(whole, trims):
     nf = whole.nf
     roll, pitch = Q[0, nf + 4], Q[0, nf + 3]
     assert roll < 0 and abs(pitch) < 1e-9 * abs(roll)
-    _, Jf = whole._kin(tw.eps[None])
-    s = whole._ms
-    M = np.einsum("kai,kac,kcj->ij", Jf[0, s], whole._Mb, Jf[0, s])
+    M = whole.structural_mass_matrix(tw.eps)
     locked = np.linalg.solve(M[nf:, nf:], Q[0, nf:])
     assert locked[4] < 0
 
@@ -99,14 +97,11 @@ def test_mirrored_aircraft_inertia_is_symmetric_about_the_plane_of_symmetry():
     maps a twist (v, w) to (P v, -P w), P = diag(-1, 1, 1): mass-centre z offsets, lumped inertias (full 3x3 ones
     with products too), twist and sweep must all be mirrored consistently."""
     m = small_free_aircraft(inertia=[[0.1, 0.01, 0.02], [0.01, 0.2, 0.03], [0.02, 0.03, 0.3]])
-    _, Jf = m._kin(m.beam.eps0[None])
-    s = m._ms
-    M = np.einsum("kai,kac,kcj->ij", Jf[0, s], m._Mb, Jf[0, s])[m.nf:, m.nf:]
+    M = m.structural_mass_matrix()[m.nf:, m.nf:]
     P = np.diag([-1.0, 1.0, 1.0, 1.0, -1.0, -1.0])
     np.testing.assert_allclose(P @ M @ P, M, atol=1e-12 * np.abs(M).max())
     diagonal = small_free_aircraft()
-    _, Jf = diagonal._kin(diagonal.beam.eps0[None])
-    Md = np.einsum("kai,kac,kcj->ij", Jf[0, s], diagonal._Mb, Jf[0, s])[m.nf:, m.nf:]
+    Md = diagonal.structural_mass_matrix()[m.nf:, m.nf:]
     np.testing.assert_allclose(P @ Md @ P, Md, atol=1e-12 * np.abs(Md).max())
 
 
@@ -125,9 +120,7 @@ def test_free_flight_without_air_or_gravity_conserves_energy_momentum_and_angula
 
     def invariants(x):
         eps = m.full_strains(x[ix["q"]])
-        _, Jf = m._kin(eps[None])
-        s = m._ms
-        M = np.einsum("kai,kac,kcj->ij", Jf[0, s], m._Mb, Jf[0, s])
+        M = m.structural_mass_matrix(eps)
         zeta = np.r_[x[ix["qd"]], x[ix["beta"]]]
         p = M @ zeta
         d = (eps - m.beam.eps0)[m.free]
