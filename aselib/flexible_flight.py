@@ -228,6 +228,14 @@ class FlexibleAircraftBase:
         """Level-flight state: strains q, pitch theta, inertial velocity `speed` horizontal, zero rates."""
         raise NotImplementedError
 
+    def pitch(self, X) -> np.ndarray:
+        """Pitch angle (rad) of a batch of states (B, nx): elevation of the forward axis y_B (within +-90 deg)."""
+        return np.arcsin(np.clip(self.body_rotation(np.atleast_2d(X))[:, 2, 1].real, -1.0, 1.0))
+
+    def altitude_of(self, X) -> np.ndarray:
+        """Altitude (m) of the origin of B for a batch of states (B, nx)."""
+        raise NotImplementedError
+
     def evaluate(self, x, u, wg=None, wgd=None):
         """The nonlinear model for a batch of states x (B, nx), inputs u (controls, thrust share), gust w_g and
         dw_g/dt per strip; complex-safe. Returns x_dot (B, nx) and the generalised force Q (B, nf + nrb) on the
@@ -496,6 +504,12 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
         x[..., self.index["theta"]] = theta
         x[..., self.index["h"]] = self.altitude if h is None else h
         return x
+
+    def pitch(self, X) -> np.ndarray:
+        return np.atleast_2d(X)[:, self.index["theta"]]
+
+    def altitude_of(self, X) -> np.ndarray:
+        return np.atleast_2d(X)[:, self.index["h"]]
 
     def attitude_rows(self, trim: Trim) -> tuple[np.ndarray, np.ndarray]:
         """Rows of C giving plunge (m) and pitch (rad) deviations from the states."""

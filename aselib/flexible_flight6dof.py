@@ -210,6 +210,9 @@ class FlexibleAircraft6DOF(FlexibleAircraftBase):
         x[..., self.index["pos"].start + 2] = self.altitude if h is None else h
         return x
 
+    def altitude_of(self, X) -> np.ndarray:
+        return np.atleast_2d(X)[:, self.index["pos"].start + 2]
+
     def attitude_rows(self, trim: Trim) -> tuple[np.ndarray, np.ndarray]:
         """Rows of C: plunge = inertial z of B; pitch = elevation asin(R_B[2, 1]) of the forward axis y_B,
         linearised in the quaternion by complex step."""

@@ -1,9 +1,10 @@
 """Nonlinear time simulation of the free-flying flexible aircraft (aselib.flexible_flight), gust and LQR in the loop.
 
 Thesis (Chiego) ch. 3: the nonlinear responses to 1-cos and Dryden gusts, open and closed loop, about level-flight
-trims. The model is SymmetricFlexibleAircraft.evaluate (strain-based beam + rigid body + strips with Peters
-inflow), integrated on a fixed grid by the ROS2 W-method of aselib.stiff_integration; its matrix is the
-closed-loop linearisation about trim, recomputed at the current state after large motion.
+trims. The model is the evaluate of a flexible_flight.FlexibleAircraftBase (the symmetric half model or the
+whole aircraft of flexible_flight6dof: strain-based beam + rigid body + strips with Peters inflow), integrated on
+a fixed grid by the ROS2 W-method of aselib.stiff_integration; its matrix is the closed-loop linearisation about
+trim, recomputed at the current state after large motion.
 Several cases (speeds, open/closed loop, gusts) run in lockstep as one batch: the model evaluates a batch at little
 more than the cost of one state.
 
@@ -28,7 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .flexible_flight import LinearModel, StrainLQR, SymmetricFlexibleAircraft, closed_loop_matrix, servo_loop_matrix
+from .flexible_flight import FlexibleAircraftBase, LinearModel, StrainLQR, closed_loop_matrix, servo_loop_matrix
 from .stiff_integration import ros2_step, step_inverse
 
 
@@ -70,16 +71,16 @@ class NonlinearResponse:
     info: dict = field(default_factory=dict)
 
 
-def _outputs(model: SymmetricFlexibleAircraft, X, trim):
+def _outputs(model: FlexibleAircraftBase, X, trim):
     eps = model.full_strains(X[:, model.index["q"]])
     tip = model.beam.kinematics(eps, stations=[model.tip_station]).H[:, 0, 2, 3]
-    return {"plunge": X[:, model.index["h"]] - trim.x[model.index["h"]],
-            "pitch": X[:, model.index["theta"]] - trim.theta,
+    return {"plunge": model.altitude_of(X) - model.altitude_of(trim.x)[0],
+            "pitch": model.pitch(X) - trim.theta,
             "tip_displacement": tip - model.tip_height(trim.eps),
             "root_moment": model.root_EI * (eps[:, model.root_moment_strain] - trim.eps[model.root_moment_strain])}
 
 
-def simulate(model: SymmetricFlexibleAircraft, cases, t, control_limit: float = np.radians(30.0),
+def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.radians(30.0),
              actuator_time: float = 0.02, max_pitch: float = np.radians(120.0), max_strain: float = 2.0,
              refresh_pitch: float = np.radians(10.0), refresh_strain: float = 0.05,
              refresh_strain_closed_loop: float = 0.05, on_divergence: str = "raise",
@@ -183,9 +184,10 @@ def simulate(model: SymmetricFlexibleAircraft, cases, t, control_limit: float = 
             break
         _, clipped = command(X[rows], rows)
         sat_steps[rows] += np.any(clipped, axis=1)
-        for i in rows:                                   # recompute the matrix where the aircraft has moved far
+        pitch_now, pitch_ref = model.pitch(X[rows, :nx]), model.pitch(ref_state[rows, :nx])
+        for j, i in enumerate(rows):                     # recompute the matrix where the aircraft has moved far
             limit = refresh_strain_closed_loop if np.any(K[i]) else refresh_strain
-            if (abs(X[i, ix["theta"]] - ref_state[i, ix["theta"]]) > refresh_pitch
+            if (abs(pitch_now[j] - pitch_ref[j]) > refresh_pitch
                     or np.max(np.abs(X[i, ix["q"]] - ref_state[i, ix["q"]])) > limit):
                 refresh(i, X[i])
         Xn, err = ros2_step(lambda n, Xb: rhs(n, Xb, rows), k, X[rows], h, inverses[rows])
@@ -193,11 +195,13 @@ def simulate(model: SymmetricFlexibleAircraft, cases, t, control_limit: float = 
         # command clips between its stages
         Xn[:, nx:] = np.clip(Xn[:, nx:], -control_limit, control_limit)
         max_err[rows] = np.maximum(max_err[rows], np.max(np.abs(err), axis=1))
+        finite = np.all(np.isfinite(Xn), axis=1)
+        pitch_dev = model.pitch(np.where(finite[:, None], Xn[:, :nx], XT[rows])) - model.pitch(XT[rows])
         for j, i in enumerate(rows):
             x = Xn[j]
-            if not np.all(np.isfinite(x)):
+            if not finite[j]:
                 stop(i, k, "state not finite")
-            elif abs(x[ix["theta"]] - XT[i, ix["theta"]]) > max_pitch:
+            elif abs(pitch_dev[j]) > max_pitch:
                 stop(i, k, f"pitch deviation beyond {np.degrees(max_pitch):.0f} deg")
             elif np.max(np.abs(x[ix["q"]] - XT[i, ix["q"]])) > max_strain:
                 worst = int(np.argmax(np.abs(x[ix["q"]] - XT[i, ix["q"]])))

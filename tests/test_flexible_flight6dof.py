@@ -161,3 +161,44 @@ def test_mirroring_rejects_a_member_in_the_plane_of_symmetry_and_malformed_data(
         m = small_free_aircraft()
         m.mirrored = False
         m.symmetric_strains(np.zeros(4))
+
+
+def test_nonlinear_gust_response_of_the_whole_aircraft_is_the_half_model_s(half, whole, trims):
+    """aselib.flexible_simulation on both models, the same 1-cos gust (uniform along the span), open loop: the
+    symmetric outputs agree and the lateral states stay at zero."""
+    from aselib.flexible_flight import discrete_gust_inputs
+    from aselib.flexible_simulation import GustCase, simulate
+
+    t = np.arange(0.0, 0.3 + 1e-9, 0.005)
+    responses = []
+    for model, trim in zip((half, whole), trims):
+        wg, wgd = discrete_gust_inputs(model, trim, t, 3.6, 25.0, 5.0)
+        responses.append(simulate(model, [GustCase(model.linearize(trim), None, wg, wgd)], t)[0])
+    r_half, r_whole = responses
+    # the elastic outputs to round-off; pitch and plunge to the integration error, because ROS2 integrates the
+    # quaternion (bilinear in the state) where the half model integrates theta (linear): their difference was
+    # measured to fall as h^2 (3.0e-6, 7.9e-7, 2.0e-7 of the pitch range at h = 10, 5, 2.5 ms)
+    for name, rel in (("tip_displacement", 1e-8), ("root_moment", 1e-8), ("pitch", 1e-5), ("plunge", 1e-5)):
+        scale = np.abs(r_half.y[name]).max()
+        assert scale > 0
+        np.testing.assert_allclose(r_whole.y[name], r_half.y[name], rtol=0, atol=rel * scale)
+    beta = r_whole.x[:, whole.index["beta"]]
+    assert np.abs(beta[:, [0, 4, 5]]).max() < 1e-9 * np.abs(beta[:, 1:3]).max()
+
+
+def test_antisymmetric_disturbance_rolls_the_whole_aircraft_and_the_simulation_reports_it(whole, trims):
+    """An initial roll rate, open loop: the aircraft banks (right wing down for a positive w_y) and both wings stay
+    attached; a run past the strain limit stops with a reason naming the case."""
+    from aselib.flexible_simulation import GustCase, SimulationDiverged, simulate
+
+    _, tw = trims
+    lin = whole.linearize(tw)
+    dx0 = np.zeros(whole.nx)
+    dx0[whole.index["beta"].start + 4] = 0.05                     # w_y, rad/s
+    t = np.arange(0.0, 0.5 + 1e-9, 0.005)
+    r = simulate(whole, [GustCase(lin, dx0=dx0, name="roll kick")], t)[0]
+    R = whole.body_rotation(r.x)
+    bank = np.arcsin(R[:, 2, 0])                                  # z-component of the right-wing axis x_B
+    assert bank[-1] < -0.002 and np.all(np.isfinite(r.x))     # roll damping: -0.0042 rad after 0.5 s
+    with pytest.raises(SimulationDiverged, match=r"roll kick: diverged at t = 0\.\d+ s \(strain deviation"):
+        simulate(whole, [GustCase(lin, dx0=dx0 * 400, name="roll kick")], t, max_strain=0.02)
