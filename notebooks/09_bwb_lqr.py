@@ -94,6 +94,9 @@ nogust_pitch_rate_deg_s = 1.0         # deg/s, initial pitch-rate disturbance of
 departure_pitch_deg = 60.0            # deg, pitch deviation taken as loss of control ('pitch to -90 deg')
 check_window_s = 1.0                  # s, window of the half-step integration check
 period_window = 4.0                   # s (thesis: 'in the first four seconds')
+roll_kick_rate_deg_s = 2.0            # deg/s, initial roll rate of the whole-aircraft run (assumption: a small kick)
+roll_kick_duration_s = 10.0           # s
+roll_kick_step_s = 0.005              # s, ROS2 step of that run
 
 # %%
 import time
@@ -103,6 +106,7 @@ import numpy as np
 
 from aselib import flexible_flight as ff
 from aselib import flexible_flight6dof as ff6
+from aselib import flexible_simulation as fsim
 from aselib.gusts import dryden_scales
 from aselib.outputs import DATA_DIR, NotebookOutputs
 
@@ -367,7 +371,8 @@ out.result("bwb.whole.speed_90.trim_difference", residual_bound(trim_difference)
            note="largest relative difference of body angle, thrust, elevons and strains from the half model's trim "
                 "(as the bound 1e-9 when below it: round-off)")
 eig_half = model.linearize(half_trim).eigenvalues()
-eig_whole = whole.linearize(whole_trim).eigenvalues()
+whole_lin = whole.linearize(whole_trim)
+eig_whole = whole_lin.eigenvalues()
 mismatch = max(np.min(np.abs(eig_whole - e)) / max(1.0, abs(e)) for e in eig_half)
 out.result("bwb.whole.speed_90.half_model_eigenvalue_mismatch", residual_bound(mismatch), "-",
            note="largest relative distance of a half-model eigenvalue from the whole aircraft's (bound 1e-9)")
@@ -387,7 +392,49 @@ if len(oscillatory):
     out.result("bwb.whole.speed_90.dutch_roll_real", dutch.real, "1/s",
                note="the slow oscillatory antisymmetric root (Dutch-roll-like); prediction, thesis silent")
     out.result("bwb.whole.speed_90.dutch_roll_frequency", dutch.imag, "rad/s", note="prediction, thesis silent")
-print(f"{time.perf_counter() - clock:.1f} s so far")
+
+# %% [markdown]
+# The same motion in the nonlinear model: an initial roll rate (open loop, the parameters cell), integrated by
+# `aselib.flexible_simulation` as the symmetric runs below are. Bank is the inclination of the right-wing axis
+# (right wing down negative), heading the yaw of the forward axis (nose left positive), sideslip the angle of the
+# velocity of B from its forward axis (velocity to the right positive).
+
+# %%
+t_roll = np.arange(0.0, roll_kick_duration_s + roll_kick_step_s / 2, roll_kick_step_s)
+kick = np.zeros(whole.nx)
+kick[whole.index["beta"].start + 4] = np.radians(roll_kick_rate_deg_s)        # w_y: roll rate about y_B
+roll_run = fsim.simulate(whole, [fsim.GustCase(whole_lin, dx0=kick, name="roll kick 90 m/s")], t_roll)[0]
+R_roll = whole.body_rotation(roll_run.x)
+bank = np.degrees(np.arcsin(R_roll[:, 2, 0]))
+heading = np.degrees(np.arctan2(-R_roll[:, 0, 1], R_roll[:, 1, 1]))
+beta_roll = roll_run.x[:, whole.index["beta"]]
+sideslip = np.degrees(np.arctan2(beta_roll[:, 0], beta_roll[:, 1]))
+tip_z = {side: whole.beam.kinematics(whole.full_strains(roll_run.x[:, whole.index["q"]]),
+                                     stations=[whole.beam.node(member, len(whole.beam.member_elements[member]))]
+                                     ).H[:, 0, 2, 3] for side, member in (("right", "wing"), ("left", "wing_left"))}
+fig, axes = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
+axes[0, 0].plot(t_roll, bank)
+axes[0, 0].set_ylabel("bank (deg)")
+axes[0, 1].plot(t_roll, heading)
+axes[0, 1].set_ylabel("heading (deg)")
+axes[1, 0].plot(t_roll, sideslip)
+axes[1, 0].set_ylabel("sideslip (deg)")
+for side, z in tip_z.items():
+    axes[1, 1].plot(t_roll, z - z[0], label=f"{side} tip")
+axes[1, 1].set_ylabel("tip height in B, change (m)")
+axes[1, 1].legend(fontsize=8)
+for ax in axes[1]:
+    ax.set_xlabel("time (s)")
+fig.suptitle(f"Whole aircraft, 90 m/s, open loop: initial roll rate {roll_kick_rate_deg_s:g} deg/s")
+fig.tight_layout()
+out.figure(fig, "whole_aircraft_roll_kick", t=t_roll, bank_deg=bank, heading_deg=heading, sideslip_deg=sideslip,
+           right_tip=tip_z["right"] - tip_z["right"][0], left_tip=tip_z["left"] - tip_z["left"][0])
+plt.show()
+out.result("bwb.whole.speed_90.roll_kick.min_bank", float(bank.min()), "deg",
+           note=f"nonlinear, open loop, {roll_kick_rate_deg_s:g} deg/s initial roll rate, {roll_kick_duration_s:g} s")
+print(f"roll kick: bank {bank.min():.2f} to {bank.max():.2f} deg, heading {heading.min():.2f} to "
+      f"{heading.max():.2f} deg, {roll_run.jacobian_refreshes} matrix refreshes; "
+      f"{time.perf_counter() - clock:.1f} s so far")
 
 # %% [markdown]
 # ## Root locus 100 → 125 m/s (thesis figures 2.6–2.7)
@@ -496,8 +543,6 @@ plt.show()
 # loss of control and controller failure can be tested.
 
 # %%
-from aselib import flexible_simulation as fsim
-
 t = np.arange(0.0, t_end + 0.5 * dt, dt)
 L_w = dryden_scales(altitude_m, severity="moderate").L_w
 scaled_speeds = {120: U_f * 120.0 / 112.0, 125: U_f * 125.0 / 112.0}
@@ -666,8 +711,9 @@ out.table("integration_check", ["run", "pitch", "tip displacement", "root moment
 #   Its in-vacuo antisymmetric frequencies are within 1 % of UM/NAST's (4.95, 13.82, 17.73 against 4.995, 13.840,
 #   17.894 Hz). At 90 m/s its lateral-directional motion is weak: a slowly divergent spiral-like root and a
 #   lightly unstable 6 s oscillation (table `whole_aircraft_lateral_roots`), which is what a tailless flying wing
-#   with no side-force surfaces in the model should show. The thesis flies symmetric cases only, so nothing here
-#   is compared with it; the lateral numbers are predictions of this model.
+#   with no side-force surfaces in the model should show; the nonlinear run after a roll kick shows the same
+#   oscillation (period about 6.3 s, slowly growing). The thesis flies symmetric cases only, so nothing here is
+#   compared with it; the lateral numbers are predictions of this model.
 # * **Integration.** ROS2 at 2.5 ms against a 1.25 ms rerun (table above): 2-3 % in open loop, 7-8 % in closed loop
 #   over the first second. The closed loop is the harder case for the fixed-matrix method (aselib.flexible_simulation
 #   docstring); read the closed-loop peaks as figure-level numbers with that uncertainty.
