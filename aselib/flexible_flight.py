@@ -140,10 +140,10 @@ class FlexibleAircraftBase:
         for name, size in self.kinematic_states:
             self.index[name] = at if size == 1 else slice(at, at + size)
             at += size
-        self._kinematic = slice(2 * nf + nrb, at)
         self.index["lam"] = slice(at, at + self.ns * self.N)
         self.nx = at + self.ns * self.N
         self.nu = self.nc + 1
+        self._inflow_A_inv = np.linalg.inv(aero.inflow.A)
         self._ms = beam._mass_stations
         self._Mb = beam._Mb[self._ms]
         self._K = beam.stiffness_matrix[np.ix_(self.free, self.free)]
@@ -236,6 +236,10 @@ class FlexibleAircraftBase:
         """Altitude (m) of the origin of B for a batch of states (B, nx)."""
         raise NotImplementedError
 
+    def attitude_rows(self, trim: Trim) -> tuple[np.ndarray, np.ndarray]:
+        """Rows of C (nx,) giving the plunge (m) and pitch (rad) deviations from the states, about `trim`."""
+        raise NotImplementedError
+
     def evaluate(self, x, u, wg=None, wgd=None):
         """The nonlinear model for a batch of states x (B, nx), inputs u (controls, thrust share), gust w_g and
         dw_g/dt per strip; complex-safe. Returns x_dot (B, nx) and the generalised force Q (B, nf + nrb) on the
@@ -316,7 +320,7 @@ class FlexibleAircraftBase:
         acc = (Jst @ zd[:, None, :, None])[..., 0] + extra
         force = aero.inflow_forcing(urel, wrel, acc[..., 2], acc[..., 3])
         rl = -(urel[..., 1] / aero.b)[..., None] * lam + force[..., None] * aero.inflow.c
-        lamd = np.einsum("ij,bkj->bki", np.linalg.inv(aero.inflow.A), rl).reshape(Bn, ns * N)
+        lamd = np.einsum("ij,bkj->bki", self._inflow_A_inv, rl).reshape(Bn, ns * N)
         xdot = np.concatenate([qd, zd, self.kinematic_rates(x, beta, Rb), lamd], axis=1)
         return xdot, Q
 
