@@ -12,10 +12,12 @@ stress envelopes of the OFF and ON designs in a manoeuvre and a gust. They need 
   alleviation OFF; the exact LQR optimum of the tracking channel) and its nominal mixed H2/Hg controller
   (tracking plus the Hg norm of the root stress: load alleviation ON), both by state feedback at one speed.
 
-The responses themselves are aselib.hale_norm_design.simulate_cases, as in notebook 04.
+* :func:`fly_design`: both, then the manoeuvre and gust responses (aselib.hale_norm_design.simulate_cases, as in
+  notebook 04) with the two laws and with the controls held at trim, and the closed-loop poles.
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,12 +26,14 @@ from . import hale_norm_design as hd
 from . import norm_lmi
 from .generalized_plant import GeneralizedPlant, unscale_gain
 from .hale_data import AircraftData, load_aircraft_data
+from .flexible_aircraft import build_hale_model
 from .hale_structure import HaleAircraft, make_hale_aircraft
 from .mdo import MDOConfig, WingState
 from .norm_lmi_checks import h2_state_feedback_riccati, riccati_coordinates
 
 LOAD_ALLEVIATION_OFF = "OFF: H2 (tracking)"
 LOAD_ALLEVIATION_ON = "ON: H2/Hg (tracking + stress)"
+CONTROLS_FIXED = "controls fixed"
 
 
 def design_aircraft(state: WingState, cfg: MDOConfig, n_modes: int = 6,
@@ -80,3 +84,43 @@ def design_controllers(synthesis_model, weights: hd.HaleDesignWeights, solver: s
                                 accept_inaccurate=True)
     return DesignControllers(plant, {LOAD_ALLEVIATION_OFF: h2.K, LOAD_ALLEVIATION_ON: unscale_gain(mixed.K, T)},
                              {LOAD_ALLEVIATION_OFF: h2.level, LOAD_ALLEVIATION_ON: mixed.objective})
+
+
+@dataclass
+class DesignFlight:
+    """The responses of one design: {(kind, V, law): response} for the two laws and CONTROLS_FIXED."""
+
+    aircraft: HaleAircraft          # the simulation model's aircraft
+    span: hd.SpanwiseStress
+    responses: dict
+    poles: dict                     # law -> closed-loop poles on the simulation model
+
+
+def fly_design(state: WingState, cfg: MDOConfig, weights: hd.HaleDesignWeights, *, n_synthesis_modes: int,
+               n_simulation_modes: int, speed: float, altitude: float, cases, altitude_command: float,
+               gust_amplitude: float, gust_length: float, gust_start: float,
+               stress_weight_factor: float = 1.0) -> DesignFlight:
+    """Build the design's aircraft (synthesis and simulation models, as notebook 04), design the OFF and ON laws
+    at `speed` with rho_s = stress_weight_factor x weights.rho_stress, and simulate `cases`
+    (aselib.hale_norm_design.simulate_cases) with both laws and with the controls held at trim."""
+    ac_syn = design_aircraft(state, cfg, n_modes=n_synthesis_modes)
+    ac_sim = design_aircraft(state, cfg, n_modes=n_simulation_modes)
+    weights = dataclasses.replace(weights, rho_stress=weights.rho_stress * stress_weight_factor)
+    synthesis = build_hale_model(speed, altitude, n_synthesis_modes, "unified", aircraft=ac_syn,
+                                 aero="quasi_steady", gust_delay=False)
+    controllers = design_controllers(synthesis, weights)
+    gains = dict(controllers.gains)
+    gains[CONTROLS_FIXED] = np.zeros_like(gains[LOAD_ALLEVIATION_OFF])
+    feedback = {name: "state" for name in gains}
+
+    def simulation_model(V):
+        return build_hale_model(V, altitude, n_simulation_modes, "unified", aircraft=ac_sim, aero="jones",
+                                gust_delay=True)
+
+    span = hd.spanwise_stress_modal(ac_sim)
+    responses = hd.simulate_cases(simulation_model, gains, controllers.plant, weights, feedback, span, cases,
+                                  altitude_command=altitude_command, gust_amplitude=gust_amplitude,
+                                  gust_length=gust_length, gust_start=gust_start)
+    target = hd.hale_design_plant(simulation_model(speed), weights)
+    poles = {name: hd.closed_loop_poles(K, controllers.plant, target) for name, K in controllers.gains.items()}
+    return DesignFlight(ac_sim, span, responses, poles)

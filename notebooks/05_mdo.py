@@ -61,7 +61,6 @@ elastica_loads = [1.0, 2.0, 5.0, 10.0] # tip-load parameters P L^2 / EI of the e
 rho_stress_factors = [1.0, 10.0, 100.0, 1000.0]   # ON controller's stress weight / notebook 04's, swept (slide 76)
 
 # %%
-import dataclasses
 import time
 
 import control as ct
@@ -469,48 +468,29 @@ factor_on = dyn.si("dynamics.stress_weight_factor_on")
 
 
 def fly(state, rho_factor):
-    """Design the OFF and ON controllers on one optimum and simulate the manoeuvre and the gust."""
-    ac_syn = md.design_aircraft(state, cfg_off, n_modes=n_syn)
-    ac_sim = md.design_aircraft(state, cfg_off, n_modes=n_sim)
-    weights = dataclasses.replace(weights04, rho_stress=weights04.rho_stress * rho_factor)
-    synthesis = fa.build_hale_model(V_cruise, h_cruise, n_syn, "unified", aircraft=ac_syn, aero="quasi_steady",
-                                    gust_delay=False)
-    controllers = md.design_controllers(synthesis, weights)
-    gains = dict(controllers.gains)
-    gains[FIXED] = np.zeros_like(gains[md.LOAD_ALLEVIATION_OFF])      # controls held at trim
-    feedback = {name: "state" for name in gains}
-
-    def simulation_model(V):
-        return fa.build_hale_model(V, h_cruise, n_sim, "unified", aircraft=ac_sim, aero="jones", gust_delay=True)
-
-    span = hd.spanwise_stress_modal(ac_sim)
+    """The OFF and ON laws designed on one optimum, the manoeuvre and the gust flown (aselib.mdo_dynamics)."""
     mean_chord = state.S_planform / state.design.span
     cases = [("maneuver", V_cruise, dyn.si("dynamics.maneuver_duration"), dyn.si("dynamics.maneuver_step")),
              ("gust", V_cruise, dyn.si("dynamics.gust_duration"), dyn.si("dynamics.gust_step"))]
-    responses = hd.simulate_cases(simulation_model, gains, controllers.plant, weights, feedback, span, cases,
-                                  altitude_command=h_step,
-                                  gust_amplitude=gust_tas,
-                                  gust_length=dyn.si("dynamics.gust_length_chords") * mean_chord,
-                                  gust_start=dyn.si("dynamics.gust_start_time"))
-    poles = {name: hd.closed_loop_poles(K, controllers.plant, hd.hale_design_plant(simulation_model(V_cruise),
-                                                                                   weights))
-             for name, K in controllers.gains.items()}
-    return dict(aircraft=ac_sim, span=span, responses=responses, poles=poles)
+    return md.fly_design(state, cfg_off, weights04, n_synthesis_modes=n_syn, n_simulation_modes=n_sim,
+                         speed=V_cruise, altitude=h_cruise, cases=cases, altitude_command=h_step,
+                         gust_amplitude=gust_tas, gust_length=dyn.si("dynamics.gust_length_chords") * mean_chord,
+                         gust_start=dyn.si("dynamics.gust_start_time"), stress_weight_factor=rho_factor)
 
 
 def peak(flight, kind, name):
-    return float(flight["responses"][(kind, V_cruise, name)]["max_stress"].max())
+    return float(flight.responses[(kind, V_cruise, name)]["max_stress"].max())
 
 
 def peak_elevator_deg(flight, kind, name):
-    return float(np.degrees(np.abs(flight["responses"][(kind, V_cruise, name)]["elevator"]).max()))
+    return float(np.degrees(np.abs(flight.responses[(kind, V_cruise, name)]["elevator"]).max()))
 
 
-OFF_LAW, ON_LAW, FIXED = md.LOAD_ALLEVIATION_OFF, md.LOAD_ALLEVIATION_ON, "controls fixed"
+OFF_LAW, ON_LAW, FIXED = md.LOAD_ALLEVIATION_OFF, md.LOAD_ALLEVIATION_ON, md.CONTROLS_FIXED
 rows = []
 for f in rho_stress_factors:
     fl = fly(on, f)
-    climb = fl["responses"][("maneuver", V_cruise, ON_LAW)]["altitude"][-1]
+    climb = fl.responses[("maneuver", V_cruise, ON_LAW)]["altitude"][-1]
     rows.append([f, peak(fl, "maneuver", ON_LAW) / 1e6, peak(fl, "maneuver", OFF_LAW) / 1e6,
                  peak(fl, "gust", ON_LAW) / 1e6, climb])
 out.table("on_controller_stress_weight", ["rho_s / rho_s(04)", "manoeuvre peak, ON law (MPa)",
@@ -520,9 +500,9 @@ out.table("on_controller_stress_weight", ["rho_s / rho_s(04)", "manoeuvre peak, 
                   f"{on.sigma_allow / 1e6:.0f} MPa)")
 flights = {"OFF": fly(off, factor_on), "ON": fly(on, factor_on)}
 for label, fl in flights.items():
-    worst = max(float(np.max(p.real)) for p in fl["poles"].values())
+    worst = max(float(np.max(p.real)) for p in fl.poles.values())
     print(f"{label} wing: slowest closed-loop pole {worst:.2e} 1/s; wing mass (dynamic model) "
-          f"{fl['aircraft'].wing_mass:.0f} kg")
+          f"{fl.aircraft.wing_mass:.0f} kg")
 print(f"{time.perf_counter() - t_start:.1f} s so far")
 
 # %% [markdown]
@@ -539,8 +519,8 @@ arrays = {}
 for label, law, style in (("OFF", OFF_LAW, "--"), ("ON", ON_LAW, "-")):
     fl = flights[label]
     st = off if label == "OFF" else on
-    m, g = fl["responses"][("maneuver", V_cruise, law)], fl["responses"][("gust", V_cruise, FIXED)]
-    eta = fl["span"].y / (st.design.span / 2)
+    m, g = fl.responses[("maneuver", V_cruise, law)], fl.responses[("gust", V_cruise, FIXED)]
+    eta = fl.span.y / (st.design.span / 2)
     axes[0, 0].plot(m["t"], 1 + m["load_factor"], style, label=f"Load alleviation: {label}")
     axes[1, 0].plot(m["t"], h_cruise + m["altitude"], style)
     axes[0, 1].plot(eta, g["max_stress"], style + "o", ms=3, label=f"{label} wing, controls fixed")
@@ -569,7 +549,7 @@ rows = []
 for label, fl in flights.items():
     st = off if label == "OFF" else on
     for law in (OFF_LAW, ON_LAW, FIXED):
-        m, g = fl["responses"][("maneuver", V_cruise, law)], fl["responses"][("gust", V_cruise, law)]
+        m, g = fl.responses[("maneuver", V_cruise, law)], fl.responses[("gust", V_cruise, law)]
         flies = law != FIXED          # with the controls fixed there is no manoeuvre
         rows.append([f"{label} wing", law,
                      float(1 + m["load_factor"].max()) if flies else "", float(m["altitude"][-1]) if flies else "",
@@ -594,7 +574,7 @@ for label, fl in flights.items():
     out.result(f"mdo.dynamic.gust_peak_stress.{label.lower()}", peak(fl, "gust", FIXED) / 1e6, "MPa",
                note=f"{label} wing, controls fixed, Pratt-shaped gust; allowable {on.sigma_allow / 1e6:.0f} MPa")
     out.result(f"mdo.dynamic.gust_peak_load_factor.{label.lower()}",
-               float(1 + fl["responses"][("gust", V_cruise, FIXED)]["load_factor"].max()), "g",
+               float(1 + fl.responses[("gust", V_cruise, FIXED)]["load_factor"].max()), "g",
                note=f"{label} wing, controls fixed; Pratt's static value {(off if label == 'OFF' else on).n_gust:.3g}")
 
 # figure-level comparison with slide 76's axes (notebook 04's convention: inside the axis range is all an axis

@@ -73,3 +73,17 @@ def test_simulate_cases_names_an_unknown_case_kind():
     with pytest.raises(ValueError, match="case kind must be 'maneuver' or 'gust', got 'climb'"):
         hd.simulate_cases(lambda V: None, {}, None, None, {}, None, [("climb", 80.0, 1.0, 0.1)],
                           altitude_command=1.0, gust_amplitude=1.0, gust_length=1.0, gust_start=0.0)
+
+
+def test_fly_design_returns_the_two_laws_and_the_fixed_controls(cfg, tapered_state):
+    flight = md.fly_design(tapered_state, cfg, hd.HaleDesignWeights.from_file(), n_synthesis_modes=2,
+                           n_simulation_modes=3, speed=80.0, altitude=2000.0,
+                           cases=[("maneuver", 80.0, 2.0, 0.05), ("gust", 80.0, 2.0, 0.01)], altitude_command=10.0,
+                           gust_amplitude=1.0, gust_length=30.0, gust_start=0.2)
+    laws = (md.LOAD_ALLEVIATION_OFF, md.LOAD_ALLEVIATION_ON, md.CONTROLS_FIXED)
+    assert set(flight.responses) == {(kind, 80.0, law) for kind in ("maneuver", "gust") for law in laws}
+    fixed = flight.responses[("gust", 80.0, md.CONTROLS_FIXED)]
+    assert np.all(fixed["elevator"] == 0) and np.abs(fixed["load_factor"]).max() > 0
+    climb = flight.responses[("maneuver", 80.0, md.LOAD_ALLEVIATION_OFF)]["altitude"]
+    assert 0.5 < climb[-1] < 10.0                       # after 2 s the tracking law is on its way to 10 m
+    assert all(np.max(p.real) < 1e-3 for p in flight.poles.values())
