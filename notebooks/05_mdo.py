@@ -450,7 +450,8 @@ for rid, value in (("mdo.spar_thickness.axis_min", both.min()), ("mdo.spar_thick
 # 04's (data file `dynamics.stress_weight_factor_on`: the sweep below shows why). The manoeuvre is notebook 04's
 # 100 m altitude step; the gust a 1-cos of Pratt's shape, 25 mean chords long, at the optimisation's 50 ft/s EAS.
 # The envelopes are the spanwise maxima over time of the bending stress |sigma_trim + dsigma| at the spar's outer
-# fibre (notebook 04's convention; the optimisation's von Mises stress adds torsion, which is small here).
+# fibre (notebook 04's convention; the optimisation's constraint is OpenAeroStruct's von Mises stress, which also
+# counts the torsional shear, so the two measures are not identical).
 #
 # This is a check of the reduced-load route, not part of the optimisation: the wings were sized with the load
 # reduction r assumed, and here a real controller has to deliver it.
