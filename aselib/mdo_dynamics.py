@@ -68,10 +68,6 @@ class DesignControllers:
     gains: dict                  # name -> K (u = K x)
     levels: dict                 # name -> the design's objective (H2 norm, or the mixed objective)
 
-    @property
-    def feedback(self) -> dict:
-        return {name: "state" for name in self.gains}
-
 
 def design_controllers(synthesis_model, weights: hd.HaleDesignWeights, solver: str = "CLARABEL") -> DesignControllers:
     """OFF: the H2 optimum of the tracking channel (Riccati, exact); ON: the mixed objective rho_t alpha_H2(tracking)

@@ -489,8 +489,8 @@ def peak_elevator_deg(flight, kind, name):
 
 OFF_LAW, ON_LAW, FIXED = md.LOAD_ALLEVIATION_OFF, md.LOAD_ALLEVIATION_ON, md.CONTROLS_FIXED
 rows = []
-for f in rho_stress_factors:
-    fl = fly(on, f)
+sweep = {f: fly(on, f) for f in rho_stress_factors}
+for f, fl in sweep.items():
     climb = fl.responses[("maneuver", V_cruise, ON_LAW)]["altitude"][-1]
     rows.append([f, peak(fl, "maneuver", ON_LAW) / 1e6, peak(fl, "maneuver", OFF_LAW) / 1e6,
                  peak(fl, "gust", ON_LAW) / 1e6, climb])
@@ -499,7 +499,7 @@ out.table("on_controller_stress_weight", ["rho_s / rho_s(04)", "manoeuvre peak, 
                                           "climb reached in the window (m)"], rows, digits=4,
           caption=f"The ON wing flown by the mixed controller for several stress weights (allowable "
                   f"{on.sigma_allow / 1e6:.0f} MPa)")
-flights = {"OFF": fly(off, factor_on), "ON": fly(on, factor_on)}
+flights = {"OFF": fly(off, factor_on), "ON": sweep[factor_on] if factor_on in sweep else fly(on, factor_on)}
 for label, fl in flights.items():
     worst = max(float(np.max(p.real)) for p in fl.poles.values())
     print(f"{label} wing: slowest closed-loop pole {worst:.2e} 1/s; wing mass (dynamic model) "
