@@ -13,7 +13,7 @@ Disturbances
     ``gusts`` (1-cos by duration and by length, Dryden filters and time series).
 Structures
     ``beams`` (linear 3-D FE beams), ``corotational_beam`` (large rotations, 2-D), ``strain_beam`` (strain-based
-    geometrically nonlinear beam).
+    geometrically nonlinear beam; its kinematics compiled in ``strain_kernels``).
 Aerodynamics
     ``unsteady_aero`` (Theodorsen, R. T. Jones lags), ``onera`` (dynamic stall), ``strip_aero`` (strips with Peters
     inflow), ``era`` (eigensystem realization), ``derivative_estimation`` and ``jsbsim_aero`` (stability derivatives).

@@ -40,7 +40,7 @@ import numpy as np
 from scipy import linalg
 
 from .atmosphere import isa
-from .strain_beam import COMPLEX_STEP, StrainBeam, ad_matrix, adjoint_inverse
+from .strain_beam import COMPLEX_STEP, StrainBeam, ad_matrix
 from .strip_aero import StripAerodynamics, model_from_dict
 
 G0 = 9.80665
@@ -57,6 +57,12 @@ def _project(J, W):
     """sum_k J_k^T W_k for J (B, k, 6, n), W (B, k, 6)."""
     B, k, a, n = J.shape
     return (np.swapaxes(J.reshape(B, k * a, n), -1, -2) @ W.reshape(W.shape[0], k * a, 1))[..., 0]
+
+
+def _cross(a, b):
+    """a x b over the last axis (np.cross costs several times more on small arrays)."""
+    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1], a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
 
 
 class TrimError(RuntimeError):
@@ -212,9 +218,8 @@ class FlexibleAircraftBase:
     def _kin(self, eps):
         """Frames and the combined Jacobians Jf (strain rates then the free twist components of B) at all
         stations."""
-        kin = self.beam.kinematics(eps)
-        Jrb = adjoint_inverse(kin.H)[..., self._rb]
-        return kin.H, np.concatenate([kin.J[..., self.free], Jrb], axis=-1)
+        kin = self.beam.kinematics(eps, free=self.free, base_components=self._rb)
+        return kin.H, kin.J
 
     def body_rotation(self, x):
         """Rotation matrices (B, 3, 3) of B in the inertial frame (z up) for a batch of states."""
@@ -308,15 +313,12 @@ class FlexibleAircraftBase:
         dstrip[:, on] = delta[:, aero.flap_id[on]]
         W = aero.strip_wrench(self.rho, urel, wrel, lam, dstrip)
         extra = bias[:, st].copy()
-        extra[..., :3] = extra[..., :3] + np.cross(etst[..., 3:], etst[..., :3]) \
+        extra[..., :3] = extra[..., :3] + _cross(etst[..., 3:], etst[..., :3]) \
             - (np.swapaxes(Rst, -1, -2) @ airdB[..., None])[..., 0]
         W = W - (self.Ma @ extra[..., None])[..., 0]
         Q = Q + _project(Jst, W)
         Mtot = M + _gram(Jst, self.Ma @ Jst)
-        if Mtot.shape[0] == 1:
-            zd = linalg.solve(Mtot[0], Q.T, assume_a="sym" if not np.iscomplexobj(Mtot) else "gen").T
-        else:
-            zd = np.linalg.solve(Mtot, Q[..., None])[..., 0]
+        zd = np.linalg.solve(Mtot, Q[..., None])[..., 0]         # LAPACK gesv: no condition estimate per call
         acc = (Jst @ zd[:, None, :, None])[..., 0] + extra
         force = aero.inflow_forcing(urel, wrel, acc[..., 2], acc[..., 3])
         rl = -(urel[..., 1] / aero.b)[..., None] * lam + force[..., None] * aero.inflow.c

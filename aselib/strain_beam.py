@@ -32,6 +32,8 @@ from typing import Callable
 import numpy as np
 from scipy import integrate, linalg
 
+from .strain_kernels import station_kinematics
+
 COMPLEX_STEP = 1e-30
 _SERIES_TERMS = 10
 _SERIES_LIMIT = 1.0          # theta^2 below this: Taylor series (closed forms lose digits to cancellation)
@@ -56,6 +58,7 @@ _SERIES_MATRIX = np.column_stack([_A_SER, _B_SER, _C_SER, _C1_SER, _C2_SER, _C3_
 
 
 _NAMES = ("a", "b", "c", "c1", "c2", "c3", "c4", "d")
+_KERNEL_SERIES = np.ascontiguousarray(_SERIES_MATRIX[:, [0, 1, 2, 7, 6]])      # a, b, c, d, c4 for strain_kernels
 
 
 def _coefficients(x):
@@ -512,6 +515,9 @@ class StrainBeam:
                     pass
         self._anc = anc
         self._anc_cols = np.repeat(anc, 4, axis=1)
+        # the member tree as arrays for the compiled kernel: parent element (-1: base) and where it attaches
+        self._parent = np.array([-1 if par == -1 else par[0] for par in self.elem_parent], dtype=np.int64)
+        self._parent_at_end = np.array([par != -1 and par[1] == 1.0 for par in self.elem_parent])
 
     def _build_stations(self):
         xg, wg = np.polynomial.legendre.leggauss(self.n_gauss)
@@ -646,11 +652,54 @@ class StrainBeam:
         Zall = np.swapaxes(Z, -3, -2).reshape(batch + (6, self.n_strains))
         return xi, H_start, Zall
 
-    def kinematics(self, eps, stations=None) -> Kinematics:
+    def kinematics(self, eps, stations=None, free=None, base_components=()) -> Kinematics:
         """Frames and body-twist Jacobians at the stations (all by default; or an index array / slice).
 
         Complex eps is allowed (complex-step derivatives); eps may carry one leading batch axis, then H and J do.
-        """
+        J's columns are the strain rates `free` (indices; all strains by default), then, for a beam whose base
+        frame moves, the components `base_components` (indices into (v_x, v_y, v_z, w_x, w_y, w_z)) of the base
+        frame's body twist: a station's body twist is J (eps_dot[free], beta[base_components]), the base part
+        being Ad_{H^-1} beta. Computed by the compiled kernel aselib.strain_kernels.station_kinematics (the same
+        closed forms as `kinematics_reference`, tested against it)."""
+        eps = self._check_batch(eps)
+        idx = np.arange(self.n_stations)[stations] if stations is not None else np.arange(self.n_stations)
+        columns, base = self._jacobian_columns(free, base_components)
+        dtype = np.result_type(eps, float)
+        flat = np.ascontiguousarray(eps.reshape(-1, self.n_strains), dtype=dtype)
+        n_cols = int(np.sum(columns >= 0)) + len(base)
+        H = np.empty((flat.shape[0], len(idx), 4, 4), dtype=dtype)
+        J = np.zeros((flat.shape[0], len(idx), 6, n_cols), dtype=dtype)
+        station_kinematics(flat, self.elem_length, self._parent, self._parent_at_end,
+                           self.elem_G.astype(dtype, copy=False), self._anc, self.st_elem[idx], self.st_s[idx],
+                           _KERNEL_SERIES, _SERIES_LIMIT, columns, base, H, J)
+        shape = eps.shape[:-1]
+        return Kinematics(H.reshape(shape + H.shape[1:]), J.reshape(shape + J.shape[1:]))
+
+    def _jacobian_columns(self, free, base_components):
+        """(output column of every strain, -1 if left out; base-frame twist components) for `kinematics`
+        (memoised: the checks cost more than the compiled kinematics of a small model)."""
+        key = (None if free is None else np.asarray(free).tobytes(), tuple(np.asarray(base_components).ravel()))
+        cache = self.__dict__.setdefault("_column_cache", {})
+        if key not in cache:
+            cache[key] = self._check_jacobian_columns(free, base_components)
+        return cache[key]
+
+    def _check_jacobian_columns(self, free, base_components):
+        columns = np.full(self.n_strains, -1, dtype=np.int64)
+        chosen = np.arange(self.n_strains) if free is None else np.asarray(free, dtype=np.int64)
+        if chosen.ndim != 1 or np.any((chosen < 0) | (chosen >= self.n_strains)) or \
+                len(np.unique(chosen)) != len(chosen):
+            raise ValueError(f"free strains must be distinct indices below {self.n_strains}, got {free!r}")
+        columns[chosen] = np.arange(len(chosen))
+        base = np.asarray(base_components, dtype=np.int64).reshape(-1)
+        if np.any((base < 0) | (base > 5)):
+            raise ValueError(f"base-frame twist components must be in 0..5, got {base_components!r}")
+        return columns, base
+
+    def kinematics_reference(self, eps, stations=None, free=None, base_components=()) -> Kinematics:
+        """`kinematics` by vectorised numpy (the readable statement of the closed forms; several times slower on
+        small models, where the time goes to array-call overhead): the reference the compiled kernel is tested
+        against."""
         xi, H_start, Zall = self.element_frames(eps)
         idx = np.arange(self.n_stations)[stations] if stations is not None else np.arange(self.n_stations)
         e = self.st_elem[idx]
@@ -668,6 +717,9 @@ class StrainBeam:
             # advanced indices split by a slice: the indexed view has shape (n_st, 4, batch, 6)
             Js[:, rows, :, cols] = np.swapaxes(own, -1, -2).transpose(1, 2, 0, 3)
         J = adjoint_inverse(H) @ Js
+        columns, base = self._jacobian_columns(free, base_components)
+        J = np.concatenate([J[..., np.argsort(columns)[np.sum(columns < 0):]], adjoint_inverse(H)[..., base]],
+                           axis=-1)
         return Kinematics(H, J)
 
     def node_frames(self, eps) -> np.ndarray:

@@ -3,6 +3,8 @@
 Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_strain_beam.py [--profile]
 
 Times, on the Patil-Hodges-Cesnik HALE wing (16 m, 16 elements, 64 strains, 6 inflow states per strip):
+  * the kinematics (frames and Jacobians at every station): the compiled kernel (aselib.strain_kernels) against
+    its vectorised numpy reference (StrainBeam.kinematics_reference), same run;
   * the mass matrix M(eps) (kinematics + assembly), against a plain approach that builds every Gauss-point frame
     and Jacobian with scipy.linalg.expm of the 4x4 twist and finite differences of the frame (the first
     exploration's approach, notes/09);
@@ -92,8 +94,11 @@ def main(profile: bool = False):
     err = np.abs(beam.mass_matrix(eps) - plain_mass_matrix(beam, eps)).max() / np.abs(beam.mass_matrix(eps)).max()
     print(f"mass matrix:        {t_fast * 1e3:8.2f} ms   plain expm + finite differences {t_plain * 1e3:8.1f} ms   "
           f"ratio {t_plain / t_fast:6.0f}x   (relative difference {err:.1e})")
+    beam.kinematics(eps)                                      # compile (or load numba's cache) first
     t_kin = best_of(lambda: beam.kinematics(eps), repeat=7, number=5)
-    print(f"kinematics (all {beam.n_stations} stations): {t_kin * 1e3:8.2f} ms")
+    t_ref = best_of(lambda: beam.kinematics_reference(eps), repeat=7, number=5)
+    print(f"kinematics (all {beam.n_stations} stations): compiled {t_kin * 1e3:8.3f} ms   numpy reference "
+          f"{t_ref * 1e3:8.3f} ms   ratio {t_ref / t_kin:5.1f}x")
 
     x = np.concatenate([eps, 0.1 * rng.normal(size=beam.n_strains), np.zeros(aero.n_states)])
     t_rhs = best_of(lambda: wing.rhs(0.0, x, 30.0), repeat=7, number=5)
@@ -157,6 +162,11 @@ def bwb_simulation(profile: bool = False):
     lqr = ff.strain_lqr(lin, 0.01, 0.1, np.radians(10.0))
     xb = trim.x.copy()
     xb[model.index["qd"]] += 0.01
+    batch = model.full_strains(np.repeat(xb[None, model.index["q"]], 3, axis=0))     # the residual's 3 kinematics
+    t_kin = best_of(lambda: model.beam.kinematics(batch), repeat=5, number=20)
+    t_ref = best_of(lambda: model.beam.kinematics_reference(batch), repeat=5, number=20)
+    print(f"  kinematics of 3 strain vectors ({model.beam.n_stations} stations): compiled {t_kin * 1e3:.3f} ms, "
+          f"numpy reference {t_ref * 1e3:.3f} ms ({t_ref / t_kin:.1f}x)")
     t_eval = best_of(lambda: model.evaluate(xb[None], trim.u), repeat=5, number=20)
     t_eval12 = best_of(lambda: model.evaluate(np.repeat(xb[None], 12, axis=0), trim.u), repeat=5, number=5)
     print(f"  residual: {t_eval * 1e3:.2f} ms for one state, {t_eval12 * 1e3:.2f} ms for a batch of 12 "
@@ -200,3 +210,7 @@ def bwb_simulation(profile: bool = False):
     print(f"  open loop, 0.2 s: Radau (rtol 1e-5, constant Jacobian) {radau:6.2f} s, {calls[0]} residual calls, "
           f"{sol.t.size - 1} steps; ROS2 h = 5 ms {ros2:6.2f} s, {2 * (len(t) - 1)} residual calls; "
           f"ratio {radau / ros2:.0f}x")
+
+
+if __name__ == "__main__":
+    main(profile="--profile" in sys.argv)

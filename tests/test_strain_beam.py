@@ -110,6 +110,8 @@ def test_follower_tip_force_stays_normal_to_the_tip():
 
 
 def _kinked_model():
+    """Kinks, sweep, dihedral, pre-twist, cg offsets, a lumped mass, and members attached at a parent's end
+    (wing), at a mid node (fin) and at its first node (tail): the three ways an element's frame is chained."""
     section = dict(EA=5e3, GJ=30.0, EI_flat=20.0, EI_edge=80.0, mass_per_length=1.2, i_yy=0.01, i_zz=0.02,
                    cg=(0.03, -0.01))
     return StrainBeam.from_dict({
@@ -119,7 +121,9 @@ def _kinked_model():
             {"name": "wing", "section": "wing", "n_elements": 3, "parent": "body", "end": [3.2, -1.2, 0.2],
              "twist_deg": 2.0},
             {"name": "fin", "section": "wing", "n_elements": 2, "parent": "body", "parent_node": 1,
-             "direction": [0, 0, 1], "length": 0.5, "leading_edge": [0, 1, 0]}],
+             "direction": [0, 0, 1], "length": 0.5, "leading_edge": [0, 1, 0]},
+            {"name": "tail", "section": "wing", "n_elements": 2, "parent": "body", "parent_node": 0,
+             "direction": [0, -1, 0.1], "length": 0.7, "leading_edge": [1, 0, 0]}],
         "lumped_masses": [{"member": "wing", "node": 3, "mass": 2.0, "offset": [0.0, 0.1, 0.0],
                            "inertia": [0.01, 0.02, 0.03]}]})
 
@@ -161,7 +165,7 @@ def test_mass_matrix_is_symmetric_positive_and_gives_the_rigid_kinetic_energy():
         energy += 0.5 * (kin.J[k] @ v) @ beam._Mb[k] @ (kin.J[k] @ v)
     assert np.isclose(0.5 * v @ M @ v, energy, rtol=1e-12)
     assert np.isclose(beam.total_mass(), 1.2 * (0.9 ** 2 + 0.13 ** 2) ** 0.5 + 1.2 * (
-        np.linalg.norm([2.3, -1.33, 0.2]) + 0.5) + 2.0, rtol=1e-12)
+        np.linalg.norm([2.3, -1.33, 0.2]) + 0.5 + 0.7) + 2.0, rtol=1e-12)
 
 
 def test_energy_is_conserved_in_free_vibration():
@@ -238,3 +242,65 @@ def test_wrong_strain_vector_length_raises():
     beam = cantilever(1.0, 2, dict(EA=1e6, GJ=1.0, EI_flat=1.0, EI_edge=1.0, mass_per_length=1.0))
     with pytest.raises(ValueError, match="8 entries"):
         beam.mass_matrix(np.zeros(7))
+
+
+# -- the compiled kinematics (aselib.strain_kernels) against the vectorised numpy reference -----------------------
+def _strains(beam, scale, rng, batch=()):
+    # scale 0.05: every element in the series branch (theta^2 < 1); scale 1.5: most in the closed-form branch
+    return beam.eps0 + scale * rng.normal(size=batch + (beam.n_strains,))
+
+
+@pytest.mark.parametrize("scale", [0.05, 1.5])
+def test_compiled_kinematics_equal_the_numpy_reference(scale):
+    beam = _kinked_model()
+    rng = np.random.default_rng(11)
+    for eps in (_strains(beam, scale, rng), _strains(beam, scale, rng, (3,))):
+        # theta^2 of whole elements: the two branches of the coefficients are both exercised
+        theta2 = np.sum((beam.elem_length[:, None] * eps.reshape(-1, beam.n_elements, 4)[..., 1:]) ** 2, axis=-1)
+        assert (np.max(theta2) > 1.0) == (scale > 1)
+        fast, ref = beam.kinematics(eps), beam.kinematics_reference(eps)
+        assert fast.H.shape == ref.H.shape and fast.J.shape == ref.J.shape
+        np.testing.assert_allclose(fast.H, ref.H, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(fast.J, ref.J, rtol=0, atol=1e-13)
+
+
+def test_compiled_kinematics_carry_complex_step_derivatives():
+    beam = _kinked_model()
+    rng = np.random.default_rng(5)
+    eps, direction = _strains(beam, 0.3, rng), rng.normal(size=beam.n_strains)
+    fast = beam.kinematics(eps + 1e-30j * direction)
+    ref = beam.kinematics_reference(eps + 1e-30j * direction)
+    np.testing.assert_allclose(fast.J.real, ref.J.real, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(fast.J.imag / 1e-30, ref.J.imag / 1e-30, rtol=0, atol=1e-12)
+    # and the derivative is the real one: central difference of the real kernel along the same direction
+    h = 1e-6
+    fd = (beam.kinematics(eps + h * direction).J - beam.kinematics(eps - h * direction).J) / (2 * h)
+    np.testing.assert_allclose(fast.J.imag / 1e-30, fd, rtol=0, atol=1e-6)
+
+
+def test_station_subsets_chosen_strains_and_base_twist_columns():
+    beam = _kinked_model()
+    rng = np.random.default_rng(2)
+    eps = _strains(beam, 0.4, rng, (2,))
+    free = np.array([i for i in range(beam.n_strains) if i % 4])[::-1]        # any order: J follows it
+    base = [1, 2, 3, 5]
+    for stations in (None, [4, beam.node("tail", 2)], beam.nodes):
+        fast = beam.kinematics(eps, stations=stations, free=free, base_components=base)
+        ref = beam.kinematics_reference(eps, stations=stations, free=free, base_components=base)
+        assert fast.J.shape[-1] == len(free) + len(base)
+        np.testing.assert_allclose(fast.H, ref.H, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(fast.J, ref.J, rtol=0, atol=1e-13)
+    full = beam.kinematics(eps)
+    chosen = beam.kinematics(eps, free=free, base_components=base)
+    np.testing.assert_array_equal(chosen.J[..., :len(free)], full.J[..., free])
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(free=[0, 0]), "distinct"),
+    (dict(free=[-1]), "distinct"),
+    (dict(base_components=[6]), "0..5"),
+])
+def test_bad_column_choices_raise(kwargs, message):
+    beam = _kinked_model()
+    with pytest.raises(ValueError, match=message):
+        beam.kinematics(beam.eps0, **kwargs)
