@@ -21,7 +21,9 @@ entirely. So:
 
 A notebook whose outputs vary more between machines declares it, with the measured reason
 (``NotebookOutputs.cross_machine_tolerance``, saved in its committed results.json): its rtol then replaces both
-portable numbers when it is looser.
+portable numbers when it is looser. Outputs that round-off alone moves beyond any useful tolerance (twin runs that
+part, measured in the notebook) are declared by name (``NotebookOutputs.round_off_sensitive``): the portable
+comparison checks only their structure (array names, shapes, finiteness; table shape and text; result statuses).
 
 **Strict** (same machine type): arrays numpy.allclose with rtol 1e-6 and atol 1e-9 times the largest magnitude;
 numbers rtol 1e-6 (a table cell may also differ by one unit of its last printed digit); pixels RMS <= 2.0 (a 1 %
@@ -74,7 +76,17 @@ def declared_tolerance(ref_dir: Path) -> float:
     return float(declared["rtol"]) if declared else 0.0
 
 
-def compare_arrays(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0) -> list[str]:
+def declared_sensitive(ref_dir: Path) -> set[str]:
+    """Names of the outputs a committed notebook folder declares round-off sensitive (NotebookOutputs.
+    round_off_sensitive): the portable comparison checks only their structure."""
+    path = ref_dir / "results.json"
+    if not path.exists():
+        return set()
+    return set(json.loads(path.read_text()).get("round_off_sensitive", {}))
+
+
+def compare_arrays(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0,
+                   structure_only: bool = False) -> list[str]:
     atol_scale = ARRAY_ATOL_SCALE if strict else max(PORTABLE_ATOL_SCALE, loosen)
     problems = []
     with np.load(new) as a, np.load(ref) as b:
@@ -84,6 +96,10 @@ def compare_arrays(new: Path, ref: Path, strict: bool = True, loosen: float = 0.
             x, y = a[key], b[key]
             if x.shape != y.shape:
                 problems.append(f"{ref.name}[{key}]: shape {x.shape} != committed {y.shape}")
+                continue
+            if structure_only:
+                if y.dtype.kind in "fc" and not np.array_equal(np.isfinite(x), np.isfinite(y)):
+                    problems.append(f"{ref.name}[{key}]: non-finite entries differ from the committed ones")
                 continue
             if y.dtype.kind in "biufc":
                 scale = float(np.max(np.abs(y))) if y.size and np.all(np.isfinite(y)) else 0.0
@@ -95,7 +111,8 @@ def compare_arrays(new: Path, ref: Path, strict: bool = True, loosen: float = 0.
     return problems
 
 
-def compare_results(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0) -> list[str]:
+def compare_results(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0,
+                    sensitive: frozenset = frozenset()) -> list[str]:
     rtol = NUMBER_RTOL if strict else max(PORTABLE_NUMBER_RTOL, loosen)
     a = json.loads(new.read_text())["results"]
     b = json.loads(ref.read_text())["results"]
@@ -107,7 +124,8 @@ def compare_results(new: Path, ref: Path, strict: bool = True, loosen: float = 0
         if x["status"] != y["status"]:
             problems.append(f"results.json {key}: status {x['status']!r} != committed {y['status']!r}")
         if (x["value"] is None) != (y["value"] is None) or (
-                x["value"] is not None and not _close(x["value"], y["value"], rtol)):
+                x["value"] is not None and not _close(x["value"], y["value"], rtol)
+                and (strict or key not in sensitive)):
             problems.append(f"results.json {key}: value {x['value']!r} != committed {y['value']!r}")
     return problems
 
@@ -141,14 +159,27 @@ def _cells_match(x: str, y: str, rtol: float = NUMBER_RTOL) -> bool:
     return _close(a, b, rtol) or abs(a - b) <= 1.01 * last_digit
 
 
-def compare_tables(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0) -> list[str]:
+def _same_text(x: str, y: str) -> bool:
+    """The cells agree once every number in them is blanked (the structure-only check of a sensitive cell)."""
+    return _NUMBER.sub("#", x) == _NUMBER.sub("#", y)
+
+
+def compare_tables(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0, structure_only: bool = False,
+                   sensitive_rows: frozenset = frozenset()) -> list[str]:
+    """Cell by cell; a structure-only table, or a row whose first cell names a round-off-sensitive result (the
+    comparison table), is compared with its numbers blanked."""
     rtol = NUMBER_RTOL if strict else max(PORTABLE_NUMBER_RTOL, loosen)
     a = list(csv.reader(io.StringIO(new.read_text())))
     b = list(csv.reader(io.StringIO(ref.read_text())))
     if len(a) != len(b) or any(len(r) != len(s) for r, s in zip(a, b)):
         return [f"{ref.name}: table shape differs from the committed one"]
-    return [f"{ref.name}: row {i} column {j}: {x!r} != committed {y!r}"
-            for i, (r, s) in enumerate(zip(a, b)) for j, (x, y) in enumerate(zip(r, s)) if not _cells_match(x, y, rtol)]
+    problems = []
+    for i, (r, s) in enumerate(zip(a, b)):
+        loose = not strict and (structure_only or (s and s[0] in sensitive_rows))
+        for j, (x, y) in enumerate(zip(r, s)):
+            if not (_same_text(x, y) if loose else _cells_match(x, y, rtol)):
+                problems.append(f"{ref.name}: row {i} column {j}: {x!r} != committed {y!r}")
+    return problems
 
 
 def compare_pixels(new: Path, ref: Path) -> list[str]:
@@ -172,14 +203,17 @@ def compare_folder(new_dir: Path, ref_dir: Path, strict: bool = False) -> Compar
         result.problems.append(f"files differ: new {sorted(new_files - ref_files)}, "
                                f"not regenerated {sorted(ref_files - new_files)}")
     loosen = 0.0 if strict else declared_tolerance(ref_dir)
+    sensitive = frozenset() if strict else frozenset(declared_sensitive(ref_dir))
     for name in sorted(new_files & ref_files):
         new, ref = new_dir / name, ref_dir / name
+        stem = name.rsplit(".", 1)[0]
         if name.endswith(".npz"):
-            result.problems += compare_arrays(new, ref, strict, loosen)
+            result.problems += compare_arrays(new, ref, strict, loosen, structure_only=stem in sensitive)
         elif name == "results.json":
-            result.problems += compare_results(new, ref, strict, loosen)
+            result.problems += compare_results(new, ref, strict, loosen, sensitive)
         elif name.endswith(".csv"):
-            result.problems += compare_tables(new, ref, strict, loosen)
+            result.problems += compare_tables(new, ref, strict, loosen, structure_only=stem in sensitive,
+                                              sensitive_rows=sensitive)
         elif name.endswith(".png"):
             twin = name[:-4] + ".npz"
             data_identical = twin not in (new_files & ref_files) or not compare_arrays(new_dir / twin, ref_dir / twin)

@@ -586,26 +586,30 @@ def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequ
 # ---------------------------------------------------------------------------------------------------------------
 @dataclass
 class StrainLQR:
-    """u = u0 - K dx with K acting on the strain and strain-rate states only (thesis sec. 2.2)."""
+    """u = u0 - K dx from an LQR whose state weights are on the strain and strain-rate states only (thesis
+    sec. 2.2); K uses every state but altitude (feedback "full") or the strains and strain rates only ("strains").
+    riccati_residual: |A^T P + P A - P B R^-1 B^T P + Q| over its largest term (the solution's accuracy)."""
 
-    K: np.ndarray                # (n_controls, nx): zero outside the strain/strain-rate columns
+    K: np.ndarray                # (n_controls, nx): zero in the columns the feedback leaves out
     Q: np.ndarray
     R: np.ndarray
     design_eigenvalues: np.ndarray
+    riccati_residual: float = float("nan")
 
 
 def strain_lqr(lin: LinearModel, max_strain: float, max_strain_rate: float, max_control: float,
                q_weight: float = 1.0, r_weight: float = 1.0, feedback: str = "full") -> StrainLQR:
     """LQR with Bryson's rule weights on the strain and strain-rate states only (thesis eq. 2.23-2.31):
     Q_ii = q_weight / max_i^2 on strains and strain rates, zero elsewhere; R = r_weight / max_control^2 on the
-    control surfaces (thrust held at trim). python-control's lqr (slycot) solves the Riccati equation.
+    control surfaces (thrust held at trim). The Riccati equation is solved by scipy's balanced Schur method
+    (solve_continuous_are): on the BWB (strain modes from 0.1 to 1.5e4 rad/s) python-control's lqr (slycot
+    SB02MD, unbalanced) left a relative residual of 2e-4 and a gain that moved by 1e-5 for a 1e-15 change of A,
+    against 5e-12 and 1e-12 here (measured 2026-12-18; tests/test_flexible_flight.py checks both properties).
 
     feedback = "full": the Riccati solution of the whole linear model (the altitude state, which feeds nothing back
     at constant density, left out): the weights are on strains only, the gain uses every state.
     feedback = "strains": the Riccati solution of the structural subsystem (strain and strain-rate rows and
     columns of A; rigid body and inflow held at trim), so the gain acts on strains and strain rates only."""
-    import control as ct
-
     for name, v in (("max_strain", max_strain), ("max_strain_rate", max_strain_rate),
                     ("max_control", max_control), ("q_weight", q_weight), ("r_weight", r_weight)):
         if not (np.isfinite(v) and v > 0):
@@ -624,10 +628,14 @@ def strain_lqr(lin: LinearModel, max_strain: float, max_strain_rate: float, max_
     B = lin.B[np.ix_(keep, np.arange(nc))]
     Q = np.diag(qdiag[keep])
     R = r_weight * np.eye(nc) / max_control ** 2
-    Kk, _, ev = ct.lqr(A, B, Q, R)
+    P = linalg.solve_continuous_are(A, B, Q, R)
+    Kk = np.linalg.solve(R, B.T @ P)
+    AtP = A.T @ P
+    terms = (AtP + AtP.T, P @ B @ Kk, Q)
+    residual = np.abs(terms[0] - terms[1] + terms[2]).max() / max(np.abs(t).max() for t in terms)
     K = np.zeros((nc, n))
     K[:, keep] = Kk
-    return StrainLQR(K, np.diag(qdiag), R, np.asarray(ev))
+    return StrainLQR(K, np.diag(qdiag), R, linalg.eigvals(A - B @ Kk), float(residual))
 
 
 def closed_loop_matrix(lin: LinearModel, lqr: StrainLQR | None, actuator_time: float | None = None) -> np.ndarray:

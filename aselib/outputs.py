@@ -153,6 +153,8 @@ class NotebookOutputs:
         self._paper = load_all_paper_values(self.paper_dir)
         self._finished = False
         self._comparison: dict | None = None
+        self._sensitive: dict[str, str] = {}
+        self._saved: set[str] = set()           # figure and table names written so far
         apply_style()
 
     def cross_machine_tolerance(self, rtol: float, reason: str) -> None:
@@ -164,6 +166,21 @@ class NotebookOutputs:
         if not reason or not isinstance(reason, str):
             raise ValueError("a cross-machine tolerance needs its measured reason")
         self._comparison = {"rtol": rtol, "reason": reason}
+
+    def round_off_sensitive(self, names, reason: str) -> None:
+        """Declare outputs (figure, table or result names) that round-off alone moves beyond the portable
+        tolerance, with the measured reason: e.g. time histories past a saturation episode, where twin runs that
+        differ by round-off part. The portable comparison (aselib.compare) then checks only their structure
+        (array names, shapes and finiteness; table shape and text cells; a result's status; for a result, its row
+        of the comparison table likewise); the strict comparison still checks every value. Saved in results.json;
+        each name must be an output of this notebook by `finish`."""
+        if not reason or not isinstance(reason, str):
+            raise ValueError("a round-off-sensitive output needs its measured reason")
+        names = [names] if isinstance(names, str) else list(names)
+        for name in names:
+            if not isinstance(name, str) or not name:
+                raise ValueError(f"round-off-sensitive outputs are named by strings, got {name!r}")
+            self._sensitive[name] = reason
 
     # -- figures and tables -------------------------------------------------------------------------------
     def figure(self, fig, name: str, **arrays) -> Path:
@@ -183,6 +200,7 @@ class NotebookOutputs:
         png = self.directory / f"{name}.png"
         fig.savefig(png, dpi=FIGURE_DPI, metadata={"Software": None})
         write_npz(self.directory / f"{name}.npz", clean)
+        self._saved.add(name)
         return png
 
     def table(self, name: str, columns, rows, caption: str = "", digits: int = 6) -> Table:
@@ -203,6 +221,7 @@ class NotebookOutputs:
         table = Table(name, columns, text_rows, caption)
         (self.directory / f"{name}.csv").write_text(table.to_csv(), encoding="utf-8")
         (self.directory / f"{name}.md").write_text(table.to_markdown(), encoding="utf-8")
+        self._saved.add(name)
         return table
 
     # -- results ------------------------------------------------------------------------------------------
@@ -281,6 +300,12 @@ class NotebookOutputs:
                    "results": {key: self.results[key].as_dict() for key in sorted(self.results)}}
         if self._comparison is not None:
             payload["cross_machine_tolerance"] = self._comparison
+        unknown = sorted(set(self._sensitive) - self._saved - set(self.results))
+        if unknown:
+            raise ValueError(f"round-off-sensitive output(s) {unknown} are not figures, tables or results of "
+                             f"{self.notebook}")
+        if self._sensitive:
+            payload["round_off_sensitive"] = dict(sorted(self._sensitive.items()))
         (self.directory / "results.json").write_text(
             json.dumps(payload, indent=1, sort_keys=True, allow_nan=False) + "\n", encoding="utf-8")
         self._finished = True

@@ -93,6 +93,7 @@ dryden_penetration_chord_m = 0.549    # m, gust lagged over one chord transit (t
 nogust_pitch_rate_deg_s = 1.0         # deg/s, initial pitch-rate disturbance of the no-gust runs (assumption)
 departure_pitch_deg = 60.0            # deg, pitch deviation taken as loss of control ('pitch to -90 deg')
 check_window_s = 1.0                  # s, window of the half-step integration check
+twin_strain_rate = 1e-12              # 1/(m s), initial strain-rate change of the round-off twins of the Dryden runs
 period_window = 4.0                   # s (thesis: 'in the first four seconds')
 roll_kick_rate_deg_s = 2.0            # deg/s, initial roll rate of the whole-aircraft run (assumption: a small kick)
 roll_kick_duration_s = 10.0           # s
@@ -660,6 +661,56 @@ out.table("integration_check", ["run", "pitch", "tip displacement", "root moment
           caption=f"max |y(h) - y(h/2)| / max |y(h/2)| over the first {check_window_s:g} s, h = {dt * 1e3:g} ms")
 
 # %% [markdown]
+# **Round-off twins.** In turbulence the closed loop asks for more elevon than its travel and clips in bursts. Each
+# Dryden closed-loop run is repeated with every initial strain rate moved by `twin_strain_rate`, a change far below
+# anything physical: where the twins part, the run past that time is one of a family that round-off (another
+# machine, another order of operations) picks from, and only its statistics mean something. (Measured once,
+# 2026-12-18: the same runs with the numpy reference kinematics, 1e-15 away from the compiled kernel, part
+# alike.) Outputs whose twins differ beyond the portable comparison tolerance are declared round-off sensitive:
+# the comparison tests then check their structure only. Quantities reached before the parting (the peaks) agree.
+
+# %%
+dryden_cl = [(U, c) for (kind, U, loop), c in zip(keys, cases) if kind == "dryden" and loop == "cl"]
+nudge = np.zeros(model.nx)
+nudge[model.index["qd"]] = twin_strain_rate
+twins = fsim.simulate(model, [fsim.GustCase(c.lin, c.lqr, c.wg, c.wgd, dx0=nudge, name=c.name + " twin")
+                              for _, c in dryden_cl], t, control_limit=np.radians(elevon_limit_deg),
+                      actuator_time=elevon_servo_s, on_divergence="stop")
+PORTABLE_SCALE = 0.02                     # aselib.compare: arrays agree to 2 % of their scale between machines
+rows, parted = [], []
+for (U, c), twin in zip(dryden_cl, twins):
+    run = sims[("dryden", U, "cl")]
+    gap = {k: np.abs(run.y[k] - twin.y[k]) / np.max(np.abs(run.y[k])) for k in ("pitch", "root_moment")}
+    gap["elevon"] = np.abs(run.control[:, 0] - twin.control[:, 0]) / np.max(np.abs(run.control[:, 0]))
+    worst = max(float(np.max(g)) for g in gap.values())
+    over = np.nonzero(gap["root_moment"] > 0.01)[0]
+    peak_gaps = {k: abs(np.max(np.abs(twin.y[k])) / np.max(np.abs(run.y[k])) - 1)
+                 for k in ("root_moment", "tip_displacement")}
+    part_t = float(run.t[over[0]]) if len(over) else None
+    rows.append([c.name, part_t, worst, peak_gaps["root_moment"],
+                 peak_gaps["tip_displacement"], 100 * run.saturated_fraction, 100 * twin.saturated_fraction])
+    if worst > PORTABLE_SCALE:
+        parted.append(U)
+        when = f"from {part_t:.2f} s" if part_t is not None else "in pitch or elevon"
+        why = (f"its round-off twin ({twin_strain_rate:g} 1/(m s) away) parts {when}, by up to {worst:.0%} of the "
+               "peak (table round_off_twins)")
+        out.round_off_sensitive(f"dryden_{int(U)}", "the closed-loop time histories: " + why)
+        for k, name in (("root_moment", "peak_root_moment"), ("tip_displacement", "peak_tip")):
+            if peak_gaps[k] > 1e-4:              # the peak itself was reached after the parting
+                out.round_off_sensitive(f"bwb.dryden.speed_{int(U)}.{name}.closed_loop", why)
+        if U == 120.0 and peak_gaps["root_moment"] > 1e-4:
+            out.round_off_sensitive("bwb.dryden.speed_120.root_moment_reduction_factor", why)
+out.table("round_off_twins", ["run", "twins part (s, root moment 1 % of peak)", "largest difference / peak",
+                              "peak root moment, relative difference", "peak tip, relative difference",
+                              "clipped % (run)", "clipped % (twin)"],
+          rows, caption=f"Dryden closed-loop runs against twins started {twin_strain_rate:g} 1/(m s) away")
+if parted:
+    out.round_off_sensitive(["nonlinear_runs", "round_off_twins"],
+                            f"clipped shares, refresh counts and twin gaps of the Dryden closed-loop runs at "
+                            f"{', '.join(f'{U:g}' for U in parted)} m/s, whose round-off twins part")
+print("twins part at", parted or "no speed")
+
+# %% [markdown]
 # ## What the model says, plainly
 # * **No 112 m/s instability.** With the published Su & Cesnik data the first oscillatory instability of our
 #   symmetric model is at about 160 m/s; scaling the wing's flat-bending rigidity moves it only within about
@@ -697,8 +748,11 @@ out.table("integration_check", ["run", "pitch", "tip displacement", "root moment
 # * **Gust responses (nonlinear).** The controller damps the flexible oscillations within about a second, but, with
 #   no weight on the rigid-body states, it trades them for larger pitch and plunge excursions (the closed loop sinks
 #   about 1.5 m after the 1-cos gust at 110 m/s, where the open loop does not) and, at 90 m/s, a larger peak root
-#   moment. In the Dryden cases it asks for more elevon than the ±30 deg allowed (the command clips in 3-31 % of
-#   the steps, most with the thesis's Q x 12 at 90 m/s); the runs stay bounded with the 20 ms servo. The nonlinear
+#   moment. In the Dryden cases it asks for more elevon than the ±30 deg allowed (the command clips in 5-26 % of
+#   the steps, most with the thesis's Q x 12 at 90 m/s); the runs stay bounded with the 20 ms servo. After a burst
+#   of clipping near 8 s the 90 and 120 m/s runs are sensitive to round-off: twins started 1e-12 away part by 10 and
+#   40 % of their peaks (table `round_off_twins`; their clipped shares differ too, 13 against 4 % at 120 m/s), so
+#   those time histories past 8 s are one sample of a family; their peaks, reached earlier, agree to 1e-8. The nonlinear
 #   and the linear responses agree closely in the flexible motion; they part in the slow plunge, where the
 #   nonlinear closed loop settles at about two thirds of the linear one's excursion. The single elevon of the data
 #   file (the wing's inner 3/4 span, as transcribed from AeroBeams.jl) stands in for the thesis's "outer elevator".

@@ -135,3 +135,59 @@ def test_declared_cross_machine_tolerance_loosens_only_that_notebook(tmp_path, r
     del undeclared["cross_machine_tolerance"]
     (ref / "results.json").write_text(json.dumps(undeclared))
     assert any("demo.value" in p for p in compare_folder(new, ref).problems)
+
+
+def _make_with_chaos(folder, chaos, steady=1.0, label="ok", shape=50, hole=False,
+                     declare=("chaos", "runs", "demo.chaos")):
+    """A notebook with a round-off-sensitive figure, table and result beside a steady figure and result."""
+    import os
+
+    os.environ["ASELIB_OUTPUT_DIR"] = str(folder)
+    try:
+        out = NotebookOutputs("01_demo")
+        wild = chaos * np.ones(shape)
+        if hole:
+            wild[3] = np.nan
+        for name, y in (("chaos", wild), ("steady", steady * np.ones(10))):
+            fig, ax = plt.subplots(figsize=(2, 2))
+            ax.plot(y)
+            out.figure(fig, name, y=y)
+            plt.close(fig)
+        out.table("runs", ["run", "clipped (%)", "note"], [["dryden", 10 * chaos, label]])
+        out.result("demo.chaos", chaos, "-")
+        out.result("demo.value", steady, "-")
+        out.round_off_sensitive(declare, "measured: twin runs part after a saturation burst")
+        out.finish()
+    finally:
+        del os.environ["ASELIB_OUTPUT_DIR"]
+
+
+def test_round_off_sensitive_outputs_are_compared_by_structure_only(tmp_path):
+    ref, new = tmp_path / "ref", tmp_path / "new"
+    _make_with_chaos(ref, chaos=1.0)
+    _make_with_chaos(new, chaos=3.0)                          # every declared value moved by 200 %
+    assert compare_folder(new, ref).ok
+    strict = compare_folder(new, ref, strict=True).problems   # the same machine type still checks the values
+    assert any("chaos.npz" in p for p in strict) and any("runs.csv" in p for p in strict)
+    assert any("demo.chaos" in p for p in strict)
+    # what stays checked: undeclared outputs, shapes, non-finite entries, the words of a table
+    for kwargs, where in ((dict(steady=1.1), "steady.npz"), (dict(steady=1.1), "demo.value"),
+                          (dict(shape=60), "chaos.npz[y]: shape"), (dict(hole=True), "non-finite"),
+                          (dict(label="stopped"), "runs.csv")):
+        other = tmp_path / f"other_{len(list(tmp_path.iterdir()))}"
+        _make_with_chaos(other, **{"chaos": 3.0, **kwargs})
+        assert any(where in p for p in compare_folder(other, ref).problems), (kwargs, where)
+
+
+def test_round_off_sensitive_names_must_exist_and_carry_a_reason(tmp_path):
+    with pytest.raises(ValueError, match=r"\['nothing'\] are not figures, tables or results"):
+        _make_with_chaos(tmp_path / "a", chaos=1.0, declare=("chaos", "nothing"))
+    out_dir = tmp_path / "b"
+    import os
+
+    os.environ["ASELIB_OUTPUT_DIR"] = str(out_dir)
+    try:
+        with pytest.raises(ValueError, match="reason"):
+            NotebookOutputs("01_demo").round_off_sensitive("chaos", "")
+    finally:
+        del os.environ["ASELIB_OUTPUT_DIR"]

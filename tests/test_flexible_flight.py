@@ -1,4 +1,5 @@
 """Free-flying symmetric flexible aircraft (aselib.flexible_flight): rigid-body modes, trim, linearisation, errors."""
+import copy
 from pathlib import Path
 
 import numpy as np
@@ -91,6 +92,21 @@ def test_lqr_weights_strains_only_and_stabilises_the_linear_model(bwb, trim110):
     assert np.max(ev.real[np.abs(ev) > 1e-8]) < 0
     with pytest.raises(ValueError, match="max_strain"):
         strain_lqr(lin, -1.0, 0.1, 0.1)
+
+
+def test_lqr_riccati_solution_is_accurate_and_its_gain_well_conditioned(bwb, trim110):
+    """The BWB's Riccati equation spans strain modes from 0.1 to 1.5e4 rad/s: the gain must satisfy it to
+    round-off and must not amplify round-off in A (python-control's unbalanced lqr gave 2e-4 and 1e-5 here)."""
+    lin = bwb.linearize(trim110)
+    lqr = strain_lqr(lin, 0.01, 0.1, np.radians(10))
+    assert lqr.riccati_residual < 1e-9
+    rng = np.random.default_rng(4)
+    nudged = copy.copy(lin)
+    nudged.A = lin.A * (1 + 1e-14 * rng.standard_normal(lin.A.shape))
+    K2 = strain_lqr(nudged, 0.01, 0.1, np.radians(10)).K
+    assert np.abs(K2 - lqr.K).max() < 1e-9 * np.abs(lqr.K).max()
+    # the strains-only gain solves its own (structural) Riccati equation as accurately
+    assert strain_lqr(lin, 0.01, 0.1, np.radians(10), feedback="strains").riccati_residual < 1e-9
 
 
 def test_period_count_counts_sine_periods():
