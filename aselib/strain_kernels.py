@@ -102,34 +102,20 @@ def _exp_and_tangent(xi, scale, series, limit, H, T, work):
 
 
 @njit(cache=True)
-def _adjoint(H, out, inverse):
-    """Ad_H = [[R, p^ R], [0, R]] or Ad_{H^-1} = [[R^T, -R^T p^], [0, R^T]] (twists ordered (v, w))."""
-    p0, p1, p2 = H[0, 3], H[1, 3], H[2, 3]
+def _adjoint(H, out, inverse, P):
+    """Ad_H = [[R, p^ R], [0, R]] or Ad_{H^-1} = [[R^T, -R^T p^], [0, R^T]] (twists ordered (v, w)); P is a
+    3x3 scratch for p^."""
+    _hat(H[0, 3], H[1, 3], H[2, 3], P)
     for i in range(3):
         for j in range(3):
             r = H[j, i] if inverse else H[i, j]
             out[i, j] = r
             out[i + 3, j + 3] = r
             out[i + 3, j] = 0.0
-    for i in range(3):
-        for j in range(3):
-            if inverse:             # -(R^T p^)_ij = -sum_r R_ri p^_rj
-                out[i, j + 3] = -(H[0, i] * _hat_entry(p0, p1, p2, 0, j) + H[1, i] * _hat_entry(p0, p1, p2, 1, j)
-                                  + H[2, i] * _hat_entry(p0, p1, p2, 2, j))
-            else:                   # (p^ R)_ij
-                out[i, j + 3] = _hat_entry(p0, p1, p2, i, 0) * H[0, j] + _hat_entry(p0, p1, p2, i, 1) * H[1, j] \
-                    + _hat_entry(p0, p1, p2, i, 2) * H[2, j]
-
-
-@njit(cache=True)
-def _hat_entry(p0, p1, p2, i, j):
-    if i == j:
-        return 0.0 * p0
-    if i == 0:
-        return -p2 if j == 1 else p1
-    if i == 1:
-        return p2 if j == 0 else -p0
-    return -p1 if j == 0 else p0
+            if inverse:
+                out[i, j + 3] = -(H[0, i] * P[0, j] + H[1, i] * P[1, j] + H[2, i] * P[2, j])
+            else:
+                out[i, j + 3] = P[i, 0] * H[0, j] + P[i, 1] * H[1, j] + P[i, 2] * H[2, j]
 
 
 @njit(cache=True)
@@ -151,11 +137,12 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
     Z = np.zeros((n_el, 6, 4), dtype=dt)
     E = np.zeros((4, 4), dtype=dt)
     T = np.zeros((6, 6), dtype=dt)
+    Ad_start = np.zeros((n_el, 6, 6), dtype=dt)     # Ad of each element's start frame
     Ad = np.zeros((6, 6), dtype=dt)
     AdT = np.zeros((6, 6), dtype=dt)
     own = np.zeros((6, 4), dtype=dt)
     Hs = np.zeros((4, 4), dtype=dt)
-    work = np.zeros((8, 3, 3), dtype=dt)
+    work = np.zeros((9, 3, 3), dtype=dt)         # 0-7: _exp_and_tangent, 8: _adjoint
     for bi in range(n_batch):
         for el in range(n_el):
             xi[el, 0] = 1.0 + eps[bi, 4 * el]
@@ -174,8 +161,8 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
                 _mm(H_start[p], G[el], H_start[el])
             _exp_and_tangent(xi[el], elem_length[el], series, limit, E, T, work)
             _mm(H_start[el], E, H_end[el])
-            _adjoint(H_start[el], Ad, False)
-            _mm(Ad, T, AdT)
+            _adjoint(H_start[el], Ad_start[el], False, work[8])
+            _mm(Ad_start[el], T, AdT)
             for i in range(6):
                 for c in range(4):
                     Z[el, i, c] = elem_length[el] * AdT[i, _STRAIN_ROWS[c]]
@@ -184,12 +171,11 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
             _exp_and_tangent(xi[el], s, series, limit, E, T, work)
             _mm(H_start[el], E, Hs)
             H_out[bi, k] = Hs
-            _adjoint(H_start[el], Ad, False)
-            _mm(Ad, T, AdT)
+            _mm(Ad_start[el], T, AdT)
             for i in range(6):
                 for c in range(4):
                     own[i, c] = s * AdT[i, _STRAIN_ROWS[c]]
-            _adjoint(Hs, Ad, True)
+            _adjoint(Hs, Ad, True, work[8])
             first_base = J_out.shape[3] - base_components.shape[0]
             for r in range(base_components.shape[0]):
                 for i in range(6):
