@@ -340,6 +340,7 @@ class StrainBeam:
         self._build_stations()
         self._build_masses(lumped_masses or [])
         self._K = linalg.block_diag(*[self.elem_length[e] * self.elem_D[e] for e in range(self.n_elements)])
+        self._column_cache: dict = {}           # Jacobian column maps of `kinematics`, by (free, base_components)
 
     # -- construction -----------------------------------------------------------------------------------------
     @classmethod
@@ -679,22 +680,21 @@ class StrainBeam:
         """(output column of every strain, -1 if left out; base-frame twist components) for `kinematics`
         (memoised: the checks cost more than the compiled kinematics of a small model)."""
         key = (None if free is None else np.asarray(free).tobytes(), tuple(np.asarray(base_components).ravel()))
-        cache = self.__dict__.setdefault("_column_cache", {})
-        if key not in cache:
-            cache[key] = self._check_jacobian_columns(free, base_components)
-        return cache[key]
+        if key not in self._column_cache:
+            self._column_cache[key] = self._check_jacobian_columns(free, base_components)
+        return self._column_cache[key]
 
     def _check_jacobian_columns(self, free, base_components):
         columns = np.full(self.n_strains, -1, dtype=np.int64)
-        chosen = np.arange(self.n_strains) if free is None else np.asarray(free, dtype=np.int64)
-        if chosen.ndim != 1 or np.any((chosen < 0) | (chosen >= self.n_strains)) or \
-                len(np.unique(chosen)) != len(chosen):
-            raise ValueError(f"free strains must be distinct indices below {self.n_strains}, got {free!r}")
-        columns[chosen] = np.arange(len(chosen))
-        base = np.asarray(base_components, dtype=np.int64).reshape(-1)
-        if np.any((base < 0) | (base > 5)):
+        chosen = np.arange(self.n_strains) if free is None else np.asarray(free)
+        if chosen.ndim != 1 or (chosen.size and not np.issubdtype(chosen.dtype, np.integer)) or \
+                np.any((chosen < 0) | (chosen >= self.n_strains)) or len(np.unique(chosen)) != len(chosen):
+            raise ValueError(f"free strains must be distinct integer indices below {self.n_strains}, got {free!r}")
+        columns[chosen.astype(np.int64)] = np.arange(len(chosen))
+        base = np.asarray(base_components).reshape(-1)
+        if (base.size and not np.issubdtype(base.dtype, np.integer)) or np.any((base < 0) | (base > 5)):
             raise ValueError(f"base-frame twist components must be in 0..5, got {base_components!r}")
-        return columns, base
+        return columns, base.astype(np.int64)
 
     def kinematics_reference(self, eps, stations=None, free=None, base_components=()) -> Kinematics:
         """`kinematics` by vectorised numpy (the readable statement of the closed forms; several times slower on

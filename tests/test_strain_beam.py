@@ -298,6 +298,7 @@ def test_station_subsets_chosen_strains_and_base_twist_columns():
 @pytest.mark.parametrize("kwargs, message", [
     (dict(free=[0, 0]), "distinct"),
     (dict(free=[-1]), "distinct"),
+    (dict(free=[0.5]), "integer"),
     (dict(base_components=[6]), "0..5"),
 ])
 def test_bad_column_choices_raise(kwargs, message):
