@@ -222,3 +222,48 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
             raise SimulationDiverged(reasons[i], float(t[n]), reasons[i].split("(")[-1].rstrip(")"), r)
         results.append(r)
     return results
+
+
+@dataclass
+class TwinGap:
+    """How a nonlinear run and its round-off twin (the same case started a round-off step away) differ."""
+
+    name: str
+    parting_time: float | None   # s, first time the root moments differ by 1 % of the run's peak (None: never)
+    largest_gap: float           # largest |run - twin| over the run, relative to the run's peak, over pitch,
+    #                              root moment and the first control surface
+    peak_gaps: dict              # output -> |peak(twin) / peak(run) - 1| for root moment and tip displacement
+    saturated: tuple             # (run, twin) share of steps with a clipped command
+    twin: NonlinearResponse
+
+
+def round_off_twins(model: FlexibleAircraftBase, cases, runs, t, strain_rate: float = 1e-12,
+                    **simulate_options) -> list[TwinGap]:
+    """Rerun each case with every initial strain rate moved by `strain_rate` (1/(m s), far below anything
+    physical) and measure how far the twin strays from its run (`runs`, from `simulate` with the same options):
+    where they part, the run past that time is one of a family that round-off picks from."""
+    cases, runs = list(cases), list(runs)
+    if len(cases) != len(runs):
+        raise ValueError(f"{len(cases)} cases but {len(runs)} runs")
+    if not (np.isfinite(strain_rate) and strain_rate > 0):
+        raise ValueError(f"strain_rate must be positive, got {strain_rate}")
+    nudge = np.zeros(model.nx)
+    nudge[model.index["qd"]] = strain_rate
+    twins = simulate(model, [GustCase(c.lin, c.lqr, c.wg, c.wgd, dx0=(0.0 if c.dx0 is None else c.dx0) + nudge,
+                                      name=f"{c.name} twin") for c in cases], t, **simulate_options)
+    gaps = []
+    for c, run, twin in zip(cases, runs, twins):
+        n = min(len(run.t), len(twin.t))
+
+        def rel(a, b):
+            return np.abs(a[:n] - b[:n]) / np.max(np.abs(a[:n]))
+
+        moment = rel(run.y["root_moment"], twin.y["root_moment"])
+        largest = max(float(np.max(rel(run.y["pitch"], twin.y["pitch"]))), float(np.max(moment)),
+                      float(np.max(rel(run.control[:, 0], twin.control[:, 0]))) if model.nc else 0.0)
+        over = np.nonzero(moment > 0.01)[0]
+        peaks = {k: abs(float(np.max(np.abs(twin.y[k]))) / float(np.max(np.abs(run.y[k]))) - 1)
+                 for k in ("root_moment", "tip_displacement")}
+        gaps.append(TwinGap(c.name, float(run.t[over[0]]) if len(over) else None, largest, peaks,
+                            (run.saturated_fraction, twin.saturated_fraction), twin))
+    return gaps

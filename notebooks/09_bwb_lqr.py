@@ -108,6 +108,7 @@ import numpy as np
 from aselib import flexible_flight as ff
 from aselib import flexible_flight6dof as ff6
 from aselib import flexible_simulation as fsim
+from aselib.compare import PORTABLE_ATOL_SCALE
 from aselib.gusts import dryden_scales
 from aselib.outputs import DATA_DIR, NotebookOutputs
 
@@ -671,34 +672,23 @@ out.table("integration_check", ["run", "pitch", "tip displacement", "root moment
 
 # %%
 dryden_cl = [(U, c) for (kind, U, loop), c in zip(keys, cases) if kind == "dryden" and loop == "cl"]
-nudge = np.zeros(model.nx)
-nudge[model.index["qd"]] = twin_strain_rate
-twins = fsim.simulate(model, [fsim.GustCase(c.lin, c.lqr, c.wg, c.wgd, dx0=nudge, name=c.name + " twin")
-                              for _, c in dryden_cl], t, control_limit=np.radians(elevon_limit_deg),
-                      actuator_time=elevon_servo_s, on_divergence="stop")
-PORTABLE_SCALE = 0.02                     # aselib.compare: arrays agree to 2 % of their scale between machines
+twin_gaps = fsim.round_off_twins(model, [c for _, c in dryden_cl], [sims[("dryden", U, "cl")] for U, _ in dryden_cl],
+                                 t, twin_strain_rate, control_limit=np.radians(elevon_limit_deg),
+                                 actuator_time=elevon_servo_s, on_divergence="stop")
 rows, parted = [], []
-for (U, c), twin in zip(dryden_cl, twins):
-    run = sims[("dryden", U, "cl")]
-    gap = {k: np.abs(run.y[k] - twin.y[k]) / np.max(np.abs(run.y[k])) for k in ("pitch", "root_moment")}
-    gap["elevon"] = np.abs(run.control[:, 0] - twin.control[:, 0]) / np.max(np.abs(run.control[:, 0]))
-    worst = max(float(np.max(g)) for g in gap.values())
-    over = np.nonzero(gap["root_moment"] > 0.01)[0]
-    peak_gaps = {k: abs(np.max(np.abs(twin.y[k])) / np.max(np.abs(run.y[k])) - 1)
-                 for k in ("root_moment", "tip_displacement")}
-    part_t = float(run.t[over[0]]) if len(over) else None
-    rows.append([c.name, part_t, worst, peak_gaps["root_moment"],
-                 peak_gaps["tip_displacement"], 100 * run.saturated_fraction, 100 * twin.saturated_fraction])
-    if worst > PORTABLE_SCALE:
+for (U, c), g in zip(dryden_cl, twin_gaps):
+    rows.append([g.name, g.parting_time, g.largest_gap, g.peak_gaps["root_moment"], g.peak_gaps["tip_displacement"],
+                 100 * g.saturated[0], 100 * g.saturated[1]])
+    if g.largest_gap > PORTABLE_ATOL_SCALE:     # beyond what the portable comparison admits between machines
         parted.append(U)
-        when = f"from {part_t:.2f} s" if part_t is not None else "in pitch or elevon"
-        why = (f"its round-off twin ({twin_strain_rate:g} 1/(m s) away) parts {when}, by up to {worst:.0%} of the "
-               "peak (table round_off_twins)")
+        when = f"from {g.parting_time:.2f} s" if g.parting_time is not None else "in pitch or elevon"
+        why = (f"its round-off twin ({twin_strain_rate:g} 1/(m s) away) parts {when}, by up to {g.largest_gap:.0%} "
+               "of the peak (table round_off_twins)")
         out.round_off_sensitive(f"dryden_{int(U)}", "the closed-loop time histories: " + why)
         for k, name in (("root_moment", "peak_root_moment"), ("tip_displacement", "peak_tip")):
-            if peak_gaps[k] > 1e-4:              # the peak itself was reached after the parting
+            if g.peak_gaps[k] > 1e-4:            # the peak itself was reached after the parting
                 out.round_off_sensitive(f"bwb.dryden.speed_{int(U)}.{name}.closed_loop", why)
-        if U == 120.0 and peak_gaps["root_moment"] > 1e-4:
+        if U == 120.0 and g.peak_gaps["root_moment"] > 1e-4:
             out.round_off_sensitive("bwb.dryden.speed_120.root_moment_reduction_factor", why)
 out.table("round_off_twins", ["run", "twins part (s, root moment 1 % of peak)", "largest difference / peak",
                               "peak root moment, relative difference", "peak tip, relative difference",

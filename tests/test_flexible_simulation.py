@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from aselib import flexible_flight as ff
-from aselib.flexible_simulation import GustCase, SimulationDiverged, simulate
+from aselib.flexible_simulation import GustCase, SimulationDiverged, round_off_twins, simulate
 
 MODEL = Path(__file__).resolve().parent.parent / "data" / "09_bwb_lqr_model.yaml"
 
@@ -139,3 +139,20 @@ def test_bad_input(bwb, lin110):
         simulate(bwb, [], t)
     with pytest.raises(ValueError, match="actuator_time"):
         simulate(bwb, [GustCase(lin110)], t, actuator_time=0.0)
+
+
+def test_round_off_twins_stay_together_in_a_smooth_run_and_measure_a_real_nudge(bwb, lin110, lqr110):
+    """Without clipping the closed loop is smooth: a 1e-12 twin stays within round-off of its run, while a
+    1e-3 nudge (the same measure) is seen; mismatched inputs are refused."""
+    t = np.arange(0.0, 0.5 + 1e-9, 0.005)
+    cases = [GustCase(lin110, lqr110, *gust(bwb, lin110, t, 0.36), name="gentle")]
+    runs = simulate(bwb, cases, t)
+    tiny = round_off_twins(bwb, cases, runs, t, 1e-12)[0]
+    assert tiny.parting_time is None and tiny.largest_gap < 1e-6 and max(tiny.peak_gaps.values()) < 1e-8
+    assert tiny.twin.name == "gentle twin" and tiny.saturated == (0.0, 0.0)
+    nudged = round_off_twins(bwb, cases, runs, t, 1e-3)[0]
+    assert nudged.largest_gap > 1e3 * tiny.largest_gap
+    with pytest.raises(ValueError, match="1 cases but 0 runs"):
+        round_off_twins(bwb, cases, [], t)
+    with pytest.raises(ValueError, match="strain_rate"):
+        round_off_twins(bwb, cases, runs, t, 0.0)
