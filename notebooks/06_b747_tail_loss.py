@@ -74,6 +74,8 @@ from aselib.control import robust_lmi as rl
 from aselib.control.lmi import LmiInfeasible, LmiSolverFailure
 from aselib.pipeline.outputs import DATA_DIR, PAPER_DIR, NotebookOutputs
 from aselib.pipeline.provenance import load_paper_file
+from aselib.pipeline.status_rules import sweep_status
+from aselib.pipeline.sweep import map_cases
 
 out = NotebookOutputs("06_b747_tail_loss")
 paper = {v.id: v for v in load_paper_file(PAPER_DIR / "06_b747_tail_loss.yaml")}
@@ -160,23 +162,20 @@ crit_lqr = rl.critical_damage(fam_s, "lqr", Qw=Qw_shared, Rw=Rw_shared, lqr_crit
                               tol=bisection_tol)
 
 
-def lqr_mu(Q, R):
-    return rl.critical_damage(fam_s, "lqr", Qw=Q, Rw=R, lqr_criterion="eigenvalue", tol=sweep_tol).mu
+def lqr_mu(weights):
+    """One case of the LQR weight sweeps: the critical mu of the healthy design with weights (Q diagonal, R diagonal)."""
+    q, r = weights
+    return rl.critical_damage(fam_s, "lqr", Qw=np.diag(q), Rw=np.diag(r), lqr_criterion="eigenvalue",
+                              tol=sweep_tol).mu
 
 
-lqr_r_mu = np.array([lqr_mu(np.eye(8), r * np.eye(4)) for r in lqr_r_grid])
-pattern_rows = []
-for qv in lqr_lateral_q:
-    for qp in lqr_lateral_q:
-        for qr in lqr_lateral_q:
-            for qphi in lqr_lateral_q:
-                for r in lqr_pattern_r:
-                    Q = np.diag([1.0, 1.0, 1.0, 1.0, qv, qp, qr, qphi])
-                    pattern_rows.append([qv, qp, qr, qphi, 1.0, 1.0, r, r, lqr_mu(Q, r * np.eye(4))])
-for ra in lqr_channel_r:
-    for rr in lqr_channel_r:
-        pattern_rows.append([1.0, 1.0, 1.0, 1.0, 1.0, 1.0, ra, rr, lqr_mu(np.eye(8), np.diag([1.0, 1.0, ra, rr]))])
-pattern_mu = np.array([row[-1] for row in pattern_rows])
+lqr_r_mu = np.array(map_cases(lqr_mu, [([1.0] * 8, [r] * 4) for r in lqr_r_grid]))
+# every combination of light and heavy lateral weights with three input weights, then separate aileron and rudder
+pattern_knobs = [[qv, qp, qr, qphi, r, r, r, r] for qv in lqr_lateral_q for qp in lqr_lateral_q
+                 for qr in lqr_lateral_q for qphi in lqr_lateral_q for r in lqr_pattern_r]
+pattern_knobs += [[1.0, 1.0, 1.0, 1.0, 1.0, 1.0, ra, rr] for ra in lqr_channel_r for rr in lqr_channel_r]
+pattern_mu = np.array(map_cases(lqr_mu, [([1.0] * 4 + k[:4], k[4:]) for k in pattern_knobs]))
+pattern_rows = [k + [mu] for k, mu in zip(pattern_knobs, pattern_mu.tolist())]
 lowest = pattern_rows[int(np.argmin(pattern_mu))]
 n_weightings = len(lqr_r_grid) + len(pattern_rows)
 lqr_min_mu = float(min(lqr_r_mu.min(), pattern_mu.min()))
@@ -217,7 +216,8 @@ out.result("b747.lqr.min_critical_mu_over_weights", lqr_min_mu, "-",
 
 # %%
 qs_kwargs = lambda rho: dict(x0=x0_s, rho=rho)  # noqa: E731
-sweep_qs = rl.sweep_critical_damage(fam_s, "qs", "rho", rho_grid, qs_kwargs, tol=sweep_tol, solver=solver)
+sweep_qs = rl.sweep_critical_damage(fam_s, "qs", "rho", rho_grid, qs_kwargs, tol=sweep_tol, solver=solver,
+                                    mapper=map_cases)
 mu_qs_noinput = rl.critical_damage(fam_s, "qs", tol=sweep_tol, solver=solver).mu
 open_loop = la.DamagedFamily(fam_s.A, 0 * fam_s.B, fam_s.dA, 0 * fam_s.dB)        # K = 0: common Lyapunov function
 mu_common_lyap = rl.critical_damage(open_loop, "qs", tol=sweep_tol, solver=solver).mu
@@ -239,7 +239,7 @@ for label, k in (("u(0) only", 0), ("v(0) only", 4), ("phi(0) only", 7)):
     e[k] = 1.0
     direction_sweeps[label] = rl.sweep_critical_damage(fam_s, "qs", "rho/|x0|", ratio_grid,
                                                        lambda q, e=e: dict(x0=e, rho=q), tol=2 * sweep_tol,
-                                                       solver=solver)
+                                                       solver=solver, mapper=map_cases)
 
 fig, ax = plt.subplots(figsize=(7, 4.2))
 ax.semilogx(sweep_qs.values / np.linalg.norm(x0_s), sweep_qs.mu, "o-", lw=2,
@@ -275,12 +275,12 @@ gcc_kwargs = lambda w: dict(x0=x0_s, rho=rho, Qw=w * Qw_shared, Rw=w * Rw_shared
 crit_gcc = rl.critical_damage(fam_s, "gcc", **gcc_kwargs(1.0), tol=bisection_tol, solver=solver,
                               upper=mu_search_max)
 sweep_gcc = rl.sweep_critical_damage(fam_s, "gcc", "w", gcc_weight_grid, gcc_kwargs, tol=sweep_tol, solver=solver,
-                                     upper=mu_search_max)
+                                     upper=mu_search_max, mapper=map_cases)
 pp_kwargs = lambda a: dict(gcc_kwargs(1.0), regions=[rl.HalfPlane(a)])  # noqa: E731
 crit_pp = rl.critical_damage(fam_s, "gcc_pp", **pp_kwargs(pp_alpha), tol=bisection_tol, solver=solver,
                              upper=mu_search_max)
 sweep_pp = rl.sweep_critical_damage(fam_s, "gcc_pp", "alpha", pp_alpha_grid, pp_kwargs, tol=sweep_tol,
-                                    solver=solver, upper=mu_search_max)
+                                    solver=solver, upper=mu_search_max, mapper=map_cases)
 
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(7, 4.2), sharey=True)
 ax1.plot(sweep_gcc.values, sweep_gcc.mu, "o-", color="C1", label="guaranteed cost, weight swept")
@@ -321,22 +321,12 @@ out.result("b747.ordering_gccpp_gcc_qs_holds", float(ordering_ok and sweep_order
            note="1 = GCC+PP <= GCC <= QS at the nominal knobs and across the sweeps")
 
 
-def prediction_status(ident, value, swept_mu, uses_rho=True):
-    """Within tolerance: reproduced (calibrated when the design uses the fitted rho); otherwise bracketed if the
-    shown sweep spans the source value strictly inside, else differs."""
-    sv = paper[ident]
-    if sv.admits(value):
-        return "calibrated" if uses_rho else "reproduced"
-    finite = np.asarray(swept_mu)[np.isfinite(swept_mu)]
-    spans = len(finite) and finite.min() < sv.value < finite.max()
-    return "bracketed" if spans else "differs"
-
-
 lqr_swept = np.concatenate([lqr_r_mu, pattern_mu])
-statuses = {"lqr": prediction_status("b747.critical_mu.lqr", crit_lqr.mu, lqr_swept, uses_rho=False),
+# within tolerance: reproduced (calibrated when the design uses the fitted rho); else bracketed if the sweep spans it
+statuses = {"lqr": sweep_status(paper["b747.critical_mu.lqr"], crit_lqr.mu, lqr_swept),
             "qs": "calibrated",
-            "gcc": prediction_status("b747.critical_mu.gcc", crit_gcc.mu, sweep_gcc.mu),
-            "gcc_pp": prediction_status("b747.critical_mu.gcc_pp", crit_pp.mu, sweep_pp.mu)}
+            "gcc": sweep_status(paper["b747.critical_mu.gcc"], crit_gcc.mu, sweep_gcc.mu, calibrated=True),
+            "gcc_pp": sweep_status(paper["b747.critical_mu.gcc_pp"], crit_pp.mu, sweep_pp.mu, calibrated=True)}
 notes = {
     "lqr": (crit_lqr, f"prediction: LQR on the healthy plant, Q = I, R = {shared_weight:g} I (scaled states, the "
             f"shared weighting); critical mu = first mu with an unstable closed loop. Over the {n_weightings} "

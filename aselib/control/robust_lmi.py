@@ -22,6 +22,7 @@ limit is given, the input bound in a simulation from x0 at both vertices.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -1161,7 +1162,8 @@ class KnobSweep:
     reasons: list = field(default_factory=list)
 
 
-def sweep_critical_damage(family, method: str, knob: str, values, make_kwargs, **common) -> KnobSweep:
+def sweep_critical_damage(family, method: str, knob: str, values, make_kwargs, *, mapper=None,
+                          **common) -> KnobSweep:
     """critical_damage(family, method, **make_kwargs(v), **common) for each knob value v.
 
     A value whose mu = 0 design is itself infeasible gives NaN (reason kept); any other error propagates.
@@ -1178,6 +1180,10 @@ def sweep_critical_damage(family, method: str, knob: str, values, make_kwargs, *
         Non-empty finite 1-D knob values.
     make_kwargs : callable
         ``make_kwargs(value) -> dict`` of keyword arguments of :func:`critical_damage`.
+    mapper : callable, optional
+        ``mapper(func, cases) -> list`` that maps the one-value computation over the values in order (e.g.
+        ``aselib.pipeline.sweep.map_cases`` to run them in parallel); default: a plain loop in this process. The
+        values are independent, so the result does not depend on the mapper.
     **common
         Further keyword arguments of :func:`critical_damage`.
 
@@ -1194,15 +1200,19 @@ def sweep_critical_damage(family, method: str, knob: str, values, make_kwargs, *
     values = np.asarray(values, float)
     if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)):
         raise ValueError(f"knob {knob!r}: values must be a non-empty finite 1-D sequence")
-    mus, reasons = [], []
-    for value in values:
-        try:
-            mus.append(critical_damage(family, method, **make_kwargs(float(value)), **common).mu)
-            reasons.append("ok")
-        except LmiInfeasible as exc:
-            mus.append(float("nan"))
-            reasons.append(str(exc))
+    one = functools.partial(_knob_case, family, method, make_kwargs, common)
+    outcomes = [one(v) for v in values.tolist()] if mapper is None else list(mapper(one, values.tolist()))
+    mus = [mu for mu, _ in outcomes]
+    reasons = [reason for _, reason in outcomes]
     return KnobSweep(method, knob, values, np.array(mus), reasons)
+
+
+def _knob_case(family, method, make_kwargs, common, value):
+    """One value of :func:`sweep_critical_damage`: (mu, "ok") or (NaN, the infeasibility message)."""
+    try:
+        return critical_damage(family, method, **make_kwargs(float(value)), **common).mu, "ok"
+    except LmiInfeasible as exc:
+        return float("nan"), str(exc)
 
 
 @dataclass

@@ -256,3 +256,24 @@ def test_calibration_recovers_the_closed_form_limit():
     assert cal.result.mu == pytest.approx(0.3, abs=2e-3)
     with pytest.raises(ValueError, match="does not bracket"):
         rl.calibrate_knob(fam, "qs", "rho", sweep, 0.95, make, tol=1e-3)
+
+
+def test_knob_sweep_through_a_mapper_matches_the_closed_form_and_the_plain_loop():
+    # mu*(rho) = (b rho/|x0| - a)/d on the scalar family; the mapper receives the one-value computation
+    from aselib.pipeline.sweep import map_cases
+
+    fam, x0 = scalar_family(), [2.0]
+    make = lambda r: dict(x0=x0, rho=r)  # noqa: E731
+    seen = []
+
+    def recording_mapper(func, cases):
+        seen.extend(cases)
+        return map_cases(func, cases, workers=2)
+
+    values = [0.3, 0.9, 1.3]
+    mapped = rl.sweep_critical_damage(fam, "qs", "rho", values, make, tol=2e-3, mapper=recording_mapper)
+    plain = rl.sweep_critical_damage(fam, "qs", "rho", values, make, tol=2e-3)
+    assert seen == values
+    np.testing.assert_array_equal(mapped.mu, plain.mu)
+    assert mapped.reasons == plain.reasons and np.isnan(mapped.mu[0])
+    assert mapped.mu[1:] == pytest.approx([(v / 2.0 - 0.2) for v in values[1:]], abs=3e-3)
