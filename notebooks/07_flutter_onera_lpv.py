@@ -71,8 +71,12 @@ from dataclasses import replace
 from aselib.aero.onera import load_lift_table
 from aselib.control import lpv
 from aselib.aircraft.section import typical_section as ts
+from aselib.aircraft.section.closed_loop import closed_loop_metrics, final_pitch_amplitude_deg, oscillation_persists, \
+    panel_extremes
+from aselib.aircraft.section.plots import closed_loop_figure
 from aselib.pipeline.outputs import PAPER_DIR, NotebookOutputs
 from aselib.pipeline.provenance import load_all_paper_values
+from aselib.pipeline.status_rules import axis_limit_verdict
 from aselib.pipeline.sweep import map_cases
 
 out = NotebookOutputs("07_flutter_onera_lpv")
@@ -84,22 +88,6 @@ clock = time.perf_counter()
 def status(result_id, word):
     """The status word for ids the source prints (data/paper); own quantities take none."""
     return word if result_id in paper else None
-
-
-def axis_check(result_id, value, unit, note, at_start=False):
-    """A figure-read axis limit of the source beside our plotted extreme: a bound (README, "Status words"): our
-    curve within the slide's axes, or outside them ('differs'). Our extremes depend on the initial disturbance the
-    talk does not give, and on k_theta (calibrated), so within the axes they are 'calibrated'; an extreme that is
-    the assumed initial disturbance itself is 'coincident' (an input)."""
-    if result_id in paper:
-        if paper[result_id].admits(value) and at_start:
-            return out.result(result_id, value, unit, status="coincident", from_input="the initial disturbance",
-                              note=note + " Within the slide's axes, but the extreme is our assumed initial "
-                                          "disturbance itself: no evidence.")
-        if paper[result_id].admits(value):
-            return out.result(result_id, value, unit, note=note + " Within the slide's axes.")
-        return out.result(result_id, value, unit, status="differs", note=note + " Outside the slide's axes.")
-    return out.result(result_id, value, unit, note=note)
 
 
 # %% [markdown]
@@ -254,10 +242,10 @@ pert_small = np.zeros(onera.n_states)
 pert_small[1] = theta_small
 pert_large = np.zeros(onera.n_states)
 pert_large[1] = theta_large
-runs = {}
-for speed, start in ((10.0, pert_small), (10.0, pert_large), (11.5, pert_small)):
-    runs[(speed, start[1])] = onera.simulate(10.0, onera.equilibrium(speed) + start, speed, rtol=1e-5, atol=1e-7,
-                                             max_step=0.05)
+starts = ((10.0, pert_small), (10.0, pert_large), (11.5, pert_small))
+runs = dict(zip([(speed, start[1]) for speed, start in starts], map_cases(
+    lambda case: onera.simulate(10.0, onera.equilibrium(case[0]) + case[1], case[0], rtol=1e-5, atol=1e-7,
+                                max_step=0.05), starts)))
 fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
 for (speed, th), run in runs.items():
     ax = axes[0] if th >= theta_large else axes[1]
@@ -314,24 +302,19 @@ plt.show()
 # sweeps only). Then slide 89's linear springs (no hardening).
 
 # %%
-column_onsets = {}
-for re_ in lift_table.reynolds_numbers:
-    dyn = ts.SectionDynamics(section, "onera", stall=lift_table.curve(float(re_), section.cl_alpha), onera=data.onera)
-    sweep = ts.lco_sweep(dyn, lco_speeds_columns, direction="down", t_final=lco_time, perturbation=pert_large,
-                         rtol=1e-4, atol=1e-6)
-    column_onsets[float(re_)] = sweep.onset_speed(lco_threshold)
-
-
-def lco_onset(angle):
-    """LCO onset speed of a decreasing sweep with the static stall angle set to `angle` degrees (one case)."""
-    dyn = ts.SectionDynamics(section, "onera", stall=replace(data.stall, stall_angle=math.radians(angle)),
-                             onera=data.onera)
-    sweep = ts.lco_sweep(dyn, lco_speeds_sensitivity, direction="down", t_final=lco_time,
-                         perturbation=pert_large, rtol=1e-4, atol=1e-6)
+def lco_onset(stall, speeds):
+    """LCO onset speed of a decreasing sweep over `speeds` with the static lift curve `stall` (one case)."""
+    dyn = ts.SectionDynamics(section, "onera", stall=stall, onera=data.onera)
+    sweep = ts.lco_sweep(dyn, speeds, direction="down", t_final=lco_time, perturbation=pert_large, rtol=1e-4,
+                         atol=1e-6)
     return sweep.onset_speed(lco_threshold)
 
 
-onsets = np.array(map_cases(lco_onset, stall_angles_deg))
+column_onsets = dict(zip([float(re_) for re_ in lift_table.reynolds_numbers], map_cases(
+    lambda re_: lco_onset(lift_table.curve(float(re_), section.cl_alpha), lco_speeds_columns),
+    lift_table.reynolds_numbers)))
+onsets = np.array(map_cases(lambda angle: lco_onset(replace(data.stall, stall_angle=math.radians(angle)),
+                                                    lco_speeds_sensitivity), stall_angles_deg))
 fig, ax = plt.subplots(figsize=(7, 3.6))
 ax.plot(stall_angles_deg, onsets, "o-", label="smooth stand-in curve, stall angle swept")
 ax.axhline(onset, color="k", ls="-.", label=f"published NACA 0012 curve at Re {rig_reynolds:.2g}: {onset:.2f} m/s")
@@ -491,38 +474,22 @@ def run(speed, eps, controller, t_final=sim_time, pitch0=theta0):
 
 
 def slide_figure(name, runs_labels, title):
-    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(7, 6.4))
-    for (sim, label), style in zip(runs_labels, ("-", "--")):
-        axes[0].plot(sim.t, sim.state("h") * 100, ls=style, label=label)
-        axes[1].plot(sim.t, np.degrees(sim.state("theta")), ls=style, label=label)
-        axes[2].plot(sim.t, np.degrees(sim.beta), ls=style, label=label)
-    axes[0].set_ylabel("plunge (cm)")
-    axes[1].set_ylabel("pitch (deg)")
-    axes[2].set_ylabel("flap (deg)")
-    axes[2].set_xlabel("time (s)")
-    axes[2].axhline(flap_limit_deg, color="0.6", lw=0.6, ls="--")
-    axes[2].axhline(-flap_limit_deg, color="0.6", lw=0.6, ls="--")
-    axes[0].legend(fontsize=8, loc="upper right")
-    axes[0].set_title(title)
-    fig.tight_layout()
-    arrays = {}
-    for i, (sim, _) in enumerate(runs_labels):
-        arrays.update({f"t_{i}": sim.t, f"h_{i}": sim.state("h"), f"theta_{i}": sim.state("theta"),
-                       f"beta_{i}": sim.beta})
+    fig, arrays = closed_loop_figure(runs_labels, title, flap_limit_deg)
     out.figure(fig, name, **arrays)
     plt.show()
 
 
 # %%
-ol = run(10.8, 1.0, None)
-cl = run(10.8, 1.0, lpv_controller)
+CONTROLLER = {"open loop": None, "LPV": lpv_controller, "LQR": lqr_controller}
+ol, cl = map_cases(lambda c: run(10.8, 1.0, CONTROLLER[c]), ["open loop", "LPV"])
 slide_figure("closed_loop_u10p8_eps1", [(cl, "closed loop (LPV)"), (ol, "open loop")],
              "U = 10.8 m/s, eps = 1.0 (slide 93)")
 
 # %%
-cases = {}
-for speed in (12.6, 15.0):
-    cases[speed] = (run(speed, 0.5, lpv_controller), run(speed, 0.5, lqr_controller))
+pairs = [(speed, name) for speed in (12.6, 15.0) for name in ("LPV", "LQR")]
+sims = dict(zip(pairs, map_cases(lambda c: run(c[0], 0.5, CONTROLLER[c[1]]), pairs)))
+cases = {speed: (sims[(speed, "LPV")], sims[(speed, "LQR")]) for speed in (12.6, 15.0)}
+for speed in cases:
     slide_figure(f"closed_loop_u{str(speed).replace('.', 'p')}_eps0p5",
                  [(cases[speed][0], "designed (LPV)"), (cases[speed][1], f"LQR at {lqr_speed} m/s")],
                  f"U = {speed} m/s, eps = 0.5 (slide {94 if speed < 14 else 95})")
@@ -530,12 +497,7 @@ for speed in (12.6, 15.0):
 
 # %%
 def metrics(sim):
-    theta = sim.state("theta")
-    outside = np.nonzero(np.abs(theta) > math.radians(0.5))[0]
-    settle = sim.t[outside[-1]] if len(outside) else 0.0
-    return [np.degrees(np.max(np.abs(theta))), np.degrees(np.sqrt(np.mean(theta ** 2))),
-            100 * np.sqrt(np.mean(sim.state("h") ** 2)), settle, np.mean(np.abs(sim.beta) >= 0.999 * flap_limit),
-            bool(sim.escaped)]
+    return closed_loop_metrics(sim, flap_limit).row()
 
 
 rows = [["10.8, eps 1", "open loop"] + metrics(ol), ["10.8, eps 1", "LPV"] + metrics(cl)]
@@ -545,19 +507,16 @@ figure_note = ("our plotted extreme beside the slide's axis limit (figure-read).
                "disturbance nor the section data; its axes reach 0.4-1.5 m of plunge, two orders above this "
                "apparatus' motion (about 2 cm here), and its flap stays within +-5 to +-10 deg where ours saturates "
                f"at +-15 deg from theta0 = {theta0} rad, so the amplitudes cannot be compared")
+# an axis limit read off a slide is a bound on our plotted extreme; an extreme that is the assumed initial
+# disturbance itself is 'coincident' (an input); within the axes the outputs' default applies (k_theta is calibrated)
 for tag, runs_ in (("ol_cl", (ol, cl)), ("lpv_vs_lqr_a", cases[12.6]), ("lpv_vs_lqr_b", cases[15.0])):
-    extremes = {"plunge": (min(r.state("h").min() for r in runs_), max(r.state("h").max() for r in runs_), "m"),
-                "pitch": (min(r.state("theta").min() for r in runs_), max(r.state("theta").max() for r in runs_),
-                          "rad"),
-                "flap": (min(np.degrees(r.beta).min() for r in runs_), max(np.degrees(r.beta).max() for r in runs_),
-                         "deg")}
-    starts = {"plunge": [r.state("h")[0] for r in runs_], "pitch": [r.state("theta")[0] for r in runs_],
-              "flap": [np.degrees(r.beta)[0] for r in runs_]}
-    for panel, (low, high, unit) in extremes.items():
-        for bound, value in (("axis_min", low), ("axis_max", high)):
-            if f"flutter.sim.{tag}.{panel}.{bound}" in paper:
-                axis_check(f"flutter.sim.{tag}.{panel}.{bound}", value, unit, figure_note,
-                           at_start=any(abs(value - s) <= 1e-12 * max(1.0, abs(s)) for s in starts[panel]))
+    for panel, ext in panel_extremes(runs_).items():
+        for bound, value in (("axis_min", ext.low), ("axis_max", ext.high)):
+            rid = f"flutter.sim.{tag}.{panel}.{bound}"
+            if rid in paper:
+                verdict = axis_limit_verdict(paper[rid], value, figure_note, at_start=ext.at_start(value))
+                out.result(rid, value, ext.unit, status=verdict.status, note=verdict.note,
+                           from_input=verdict.from_input)
 
 out.table("closed_loop_metrics", ["case", "controller", "peak pitch (deg)", "rms pitch (deg)",
                                   "rms plunge (cm)", "settling time |theta| < 0.5 deg (s)",
@@ -622,15 +581,23 @@ out.table("lpv_vs_lqr_linear", ["controller", "all frozen points stable", "worst
 recovery_rows = []
 recovery = {}
 sustained = {}    # the oscillation does not decay: last 30 % at least 0.95 of the 30 % before, above 0.5 deg
-for tag, speed, eps in (("10.8", 10.8, 1.0), ("12.6", 12.6, 0.5), ("15.0", 15.0, 0.5)):
-    for name, controller in (("open loop", None), ("LPV", lpv_controller), ("LQR", lqr_controller)):
-        amplitudes, growing = [], []
-        for pitch0 in theta0_sweep:
-            sim = run(speed, eps, controller, pitch0=pitch0)
-            amplitudes.append(float("inf") if sim.escaped else np.degrees(sim.amplitude("theta")))
-            theta = sim.state("theta")
-            earlier = theta[int(0.4 * len(theta)):int(0.7 * len(theta))]
-            growing.append(bool(sim.escaped) or sim.amplitude("theta") >= 0.95 * 0.5 * float(np.ptp(earlier)))
+RECOVERY_CASES = (("10.8", 10.8, 1.0), ("12.6", 12.6, 0.5), ("15.0", 15.0, 0.5))
+
+
+def recovery_case(case):
+    """One run of the table: (pitch amplitude over the last 30 % in deg, whether the oscillation persists)."""
+    speed, eps, name, pitch0 = case
+    sim = run(speed, eps, CONTROLLER[name], pitch0=pitch0)
+    return final_pitch_amplitude_deg(sim), oscillation_persists(sim)
+
+
+recovery_cases = [(speed, eps, name, pitch0) for _, speed, eps in RECOVERY_CASES for name in CONTROLLER
+                  for pitch0 in theta0_sweep]
+recovered = dict(zip(recovery_cases, map_cases(recovery_case, recovery_cases)))
+for tag, speed, eps in RECOVERY_CASES:
+    for name in CONTROLLER:
+        amplitudes = [recovered[(speed, eps, name, p)][0] for p in theta0_sweep]
+        growing = [recovered[(speed, eps, name, p)][1] for p in theta0_sweep]
         recovery[(tag, name)] = np.array(amplitudes)
         sustained[(tag, name)] = np.array(growing) & (np.array(amplitudes) > 0.5)
         recovery_rows.append([f"{tag}, eps {eps}", name]

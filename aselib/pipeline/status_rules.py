@@ -89,3 +89,22 @@ def axis_limit_verdict(source, value: float, note: str, *, at_start: bool = Fals
     if inside:
         return AxisVerdict(None, note + " Within the slide's axes.")
     return AxisVerdict("differs", note + " Outside the slide's axes.")
+
+
+def claim_status(form, *, values=None, grid=None, observed=None) -> str | None:
+    """The status of a source claim evaluated on our values: the outputs' default when its form holds, else
+    ``"contradicted"`` (README, "Status words"; the reason belongs in the record's note).
+
+    Parameters
+    ----------
+    form : ClaimForm
+        The claim's checkable form (``data/paper``, ``form:``).
+    values, grid, observed
+        Our values, as :meth:`aselib.pipeline.provenance.ClaimForm.evaluate` takes them.
+
+    Returns
+    -------
+    str or None
+        None (the outputs record ``reproduced`` or ``calibrated``) or ``"contradicted"``.
+    """
+    return None if form.evaluate(values, grid, observed).holds else "contradicted"

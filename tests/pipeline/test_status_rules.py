@@ -42,3 +42,14 @@ def test_axis_limit_inside_outside_and_at_the_initial_value():
     bottom = entry(-1.0, Tolerance(abs=0.0), "lower", "x.sim.pitch.axis_min")
     assert axis_limit_verdict(bottom, -1.2, "n").status == "differs"
     assert axis_limit_verdict(bottom, -0.8, "n").status is None
+
+
+def test_a_claim_that_does_not_hold_is_contradicted():
+    from aselib.pipeline.provenance import parse_form
+    from aselib.pipeline.status_rules import claim_status
+
+    order = parse_form({"ordering": ["mpc_pe", "lqr", "mpc"]})       # the first reduces most
+    assert claim_status(order, values={"mpc_pe": 30.0, "lqr": 20.0, "mpc": 19.0}) is None
+    assert claim_status(order, values={"mpc_pe": 30.0, "lqr": 18.0, "mpc": 19.0}) == "contradicted"
+    holds = parse_form({"holds": True})
+    assert claim_status(holds, observed=True) is None and claim_status(holds, observed=False) == "contradicted"
