@@ -69,12 +69,15 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
+from aselib.aircraft.hale import gla_ledger, gla_plots
 from aselib.aircraft.hale import gust_alleviation as gla
 from aselib.aircraft.hale.data import DESIGN_MASS_CALIBRATION
 from aselib.aircraft.hale.model import make_hale_aircraft, mode_labels
 from aselib.control.mpc import MpcController, closed_loop_spectral_radius, mpc_model, simulate_closed_loop, unconstrained_gain
 from aselib.pipeline.outputs import PAPER_DIR, NotebookOutputs
 from aselib.pipeline.provenance import load_all_paper_values
+from aselib.pipeline.status_rules import claim_status
+from aselib.pipeline.sweep import map_cases
 
 out = NotebookOutputs("03_mpc_gla")
 out.calibration(**DESIGN_MASS_CALIBRATION, affects=["mpc.*"])   # the aircraft's mass is fitted to slide 74's C_L
@@ -84,6 +87,7 @@ design = gla.load_gla_design(design_file)
 LABEL = {"no_gla": "no GLA", "lqr": "LQR", "mpc": "MPC", "mpc_pe": "MPC with PE", "mpc_pe_bias": "MPC with PE (bias)"}
 COLOR = {"no_gla": "0.45", "lqr": "C0", "mpc": "C2", "mpc_pe": "C3", "mpc_pe_bias": "C1"}
 STYLE = {"no_gla": ":", "lqr": "--", "mpc": "-.", "mpc_pe": "-", "mpc_pe_bias": (0, (1, 1))}
+STYLES = gla_plots.Styles(LABEL, COLOR, STYLE)
 SOURCE_ROWS = ("lqr", "mpc", "mpc_pe")              # the controllers the source's tables print
 KEY = {1.0: "1p0", 0.5: "0p5", 0.25: "0p25"}
 out.result("mpc.gust.amplitude", design.gust_amplitude, "m/s", note="1-cos peak and Dryden sigma_w")
@@ -92,14 +96,18 @@ for Lg in gust_durations:
                note="read as the gust duration L_g/V (aselib.dynamics.gusts.one_minus_cosine_gust_by_duration)")
 
 
-def record(rid, value, unit, note):
-    """A source number of slides 46/49: within tolerance it is a coincidence ('coincident': the other entries of the
-    same table differ by large factors), else 'differs' with the reason."""
-    if paper[rid].admits(value):
-        return out.result(rid, value, unit, status="coincident",
-                          note="within tolerance by coincidence: the other entries of the table differ by large "
-                               "factors (different aircraft and design), so this is no evidence of agreement; " + note)
-    return out.result(rid, value, unit, status="differs", note=note)
+def record(entry):
+    """Record one entry of aselib.aircraft.hale.gla_ledger (its status rule applied there)."""
+    return out.result(entry.id, entry.value, entry.unit, status=entry.status, note=entry.note)
+
+
+def recorded(ledger_rows):
+    """Record each row's entry; the table rows end with the recorded status unless the row fixes it."""
+    rows = []
+    for row in ledger_rows:
+        status = record(row.entry).status if row.entry is not None else None
+        rows.append(row.cells + [row.fixed_status or status])
+    return rows
 
 # %% [markdown]
 # ## 1. Plant, prediction model and controllers
@@ -166,9 +174,9 @@ out.table("design", ["knob", "value", "unit"], rows, caption="Controller design 
 runs = gla.one_minus_cosine_runs(setup, ctrls, design, gust_durations)
 red = gla.stress_reductions(runs, gust_durations)
 NAMES = gla.CONTROLLERS[1:]                          # lqr, mpc, mpc_pe, mpc_pe_bias
-sweep = gla.input_weight_sweep(setup, design, r_scales, gust_durations, solver=qp_solver)
+sweep = gla.input_weight_sweep(setup, design, r_scales, gust_durations, solver=qp_solver, mapper=map_cases)
 PREVIEWED = ("mpc", "mpc_pe", "mpc_pe_bias")
-psweep = gla.preview_sweep(setup, ctrls, design, previews, gust_durations, names=PREVIEWED)
+psweep = gla.preview_sweep(setup, ctrls, design, previews, gust_durations, names=PREVIEWED, mapper=map_cases)
 source = {(n, Lg): paper[f"mpc.stress_reduction.{n}.{KEY[Lg]}"].value for n in SOURCE_ROWS for Lg in gust_durations}
 rows = []
 for name in NAMES:
@@ -295,78 +303,10 @@ out.table("preview", ["controller", "L_g [s]", "source [%]", "no preview [%]", "
 
 # %%
 def response_figures(runs, names, suffix, title):
-    Lg = float(figure_duration)
-    t = runs[(names[0], Lg)].t
-    fig, axes = plt.subplots(3, 2, figsize=(7, 7), sharex=True)
-    panels = [("load factor increment [g]", lambda r: r.out("load_factor")),
-              ("pitch [deg]", lambda r: np.degrees(r.out("pitch"))),
-              ("pitch rate [deg/s]", lambda r: np.degrees(r.out("pitch_rate"))),
-              ("angle of attack [deg]", lambda r: np.degrees(r.out("angle_of_attack"))),
-              ("altitude [m]", lambda r: r.out("altitude")),
-              ("airspeed [m/s]", lambda r: r.out("airspeed"))]
-    arrays = {"t": t, "gust": runs[(names[0], Lg)].gust}
-    for ax, (label, f) in zip(axes.flat, panels):
-        for name in names:
-            y = f(runs[(name, Lg)])
-            ax.plot(t, y, color=COLOR[name], ls=STYLE[name], label=LABEL[name])
-            arrays[f"{name}_{label.split(' [')[0].replace(' ', '_')}"] = y
-        ax.set_ylabel(label, fontsize=8)
-    axes[0, 0].legend(fontsize=7)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-        ax.set_xlim(0, 4)
-    fig.suptitle(f"{title}: load factor and rigid-body states, $L_g$ = {Lg:g} s", fontsize=10)
-    fig.tight_layout()
-    out.figure(fig, f"rigid_body_{suffix}", **arrays)
-    plt.show()
-
-    y_mid, row_mid = gla.bending_stress_modal(ac_plant, 0.5)
-    fig, axes = plt.subplots(3, 2, figsize=(7, 7), sharex=True)
-    arrays = {"t": t}
-    for k in range(4):
-        ax = axes.flat[k]
-        for name in names:
-            xi = runs[(name, Lg)].state(f"xi_{k + 1}")
-            ax.plot(t, xi, color=COLOR[name], ls=STYLE[name], label=LABEL[name])
-            arrays[f"{name}_xi_{k + 1}"] = xi
-        ax.set_ylabel(f"$\\xi_{k + 1}$ ({gla_mode_labels[k]})", fontsize=8)
-    for name in names:
-        r = runs[(name, Lg)]
-        root = r.out("root_stress") / 1e6
-        mid = r.x[:, [r.state_names.index(f"xi_{k + 1}") for k in range(ac_plant.n_modes)]] @ row_mid / 1e6
-        axes[2, 0].plot(t, root, color=COLOR[name], ls=STYLE[name])
-        axes[2, 1].plot(t, mid, color=COLOR[name], ls=STYLE[name])
-        arrays[f"{name}_root_stress"], arrays[f"{name}_mid_stress"] = root, mid
-    axes[2, 0].set_ylabel("root stress increment [MPa]", fontsize=8)
-    axes[2, 1].set_ylabel(f"stress at y = {y_mid:.1f} m [MPa]", fontsize=8)
-    axes[0, 0].legend(fontsize=7)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-        ax.set_xlim(0, 4)
-    fig.suptitle(f"{title}: modal amplitudes, root and mid-span stresses, $L_g$ = {Lg:g} s", fontsize=10)
-    fig.tight_layout()
-    out.figure(fig, f"structure_{suffix}", **arrays)
-    plt.show()
-
-    fig, axes = plt.subplots(2, 1, figsize=(7, 4.6), sharex=True)
-    arrays = {"t": t}
-    for ax, (k, label) in zip(axes, ((0, "elevator"), (1, "aileron"))):
-        for name in names:
-            if name == "no_gla":
-                continue
-            u = np.degrees(runs[(name, Lg)].u[:, k])
-            ax.step(t, u, where="post", color=COLOR[name], ls=STYLE[name], label=LABEL[name])
-            arrays[f"{name}_{label}"] = u
-        for s in (-1, 1):
-            ax.axhline(s * np.degrees(design.u_max[k]), color="k", lw=0.6, ls=":")
-        ax.set_ylabel(f"{label} [deg]")
-    axes[0].legend(fontsize=7, ncol=3)
-    axes[1].set_xlabel("time [s]")
-    axes[1].set_xlim(0, 4)
-    fig.suptitle(f"{title}: control surfaces (dotted: limits), $L_g$ = {Lg:g} s", fontsize=10)
-    fig.tight_layout()
-    out.figure(fig, f"surfaces_{suffix}", **arrays)
-    plt.show()
+    for stem, fig, arrays in gla_plots.response_figures(runs, names, figure_duration, ac_plant, design.u_max, title,
+                                                        STYLES, gla_mode_labels):
+        out.figure(fig, f"{stem}_{suffix}", **arrays)
+        plt.show()
 
 
 gla_mode_labels = mode_labels(ac_plant)
@@ -402,30 +342,12 @@ N_REAL = design.dryden_realisations
 
 
 def dryden_table(stats, names, prefix, name, caption):
-    rows = []
-    for kind in ("rms", "peak"):
-        for n in names:
-            for s in gla.SIGNALS:
-                rid = f"{prefix}.{n}.{s}.{kind}"
-                value, spread = stats[n].mean(kind, s), stats[n].std(kind, s)
-                if rid not in paper:
-                    rows.append([kind, LABEL[n], s, None, value, spread, "(not printed)"])
-                    continue
-                sv = paper[rid]
-                why = ("absolute levels: the stress column's units are in question (section 5) and our aircraft "
-                       "and design differ; the scale-free ratios to no GLA are the comparison")
-                if n == "no_gla" and s == "elevator":
-                    why = ("our 'no GLA' holds the surfaces at trim; the source's row moves the elevator, so its "
-                           "baseline has an undescribed pitch loop")
-                if "garbled" in sv.note or "printed '" in sv.note:
-                    why += "; the source value is garbled by extraction (see data/paper note)"
-                rec = record(rid, value, sv.unit, why + f"; mean of {N_REAL} realisations, std {spread:.3g}")
-                rows.append([kind, LABEL[n], s, sv.value, value, spread, rec.status])
+    rows = recorded(gla_ledger.dryden_rows(stats, names, prefix, paper, LABEL))
     out.table(name, ["", "controller", "signal", "source", f"ours (mean of {N_REAL})", "std over realisations",
                      "status"], rows, caption=caption)
 
 
-dry = gla.dryden_runs(setup, ctrls, design)
+dry = gla.dryden_runs(setup, ctrls, design, mapper=map_cases)
 stats = gla.dryden_statistics(dry)
 low_share = float(np.mean([gla.variance_share_below(r.out("root_stress"), design.dt, 0.5) for r in dry["no_gla"]]))
 out.result("mpc.dryden.no_gla.root_stress_variance_share_below_0p5hz", low_share, "-",
@@ -444,47 +366,7 @@ dryden_table(stats, list(gla.CONTROLLERS), "mpc.dryden", "dryden",
 
 # %%
 def ratio_rows(stats, names, prefix):
-    rows = []
-    for n in names:
-        for s in ("load_factor", "root_stress"):
-            i = gla.SIGNALS.index(s)
-            ours = stats[n].mean("rms", s) / stats["no_gla"].mean("rms", s)
-            spread = float(np.std(stats[n].ratio_rms[:, i], ddof=1))
-            rid = f"{prefix}.{n}.{s}.rms_ratio_to_no_gla"
-            note = (f"ratio of the averages over {N_REAL} realisations; per-realisation ratios "
-                    f"{stats[n].ratio_rms[:, i].min():.3f}..{stats[n].ratio_rms[:, i].max():.3f} (std {spread:.3f}, "
-                    f"standard error of the mean {spread / np.sqrt(N_REAL):.3f})")
-            if rid in paper and prefix == "mpc.crippled" and paper[rid].admits(ours, paper[rid].tolerance):
-                rec = out.result(rid, ours, "-", status="coincident",
-                                 note=note + "; within tolerance by coincidence, under a different physical case: "
-                                             "our damage leaves the turbulence response near the healthy one, the "
-                                             "source's does not (its crippled LQR: 1.88 times the healthy no-GLA "
-                                             "stress)")
-                rows.append([LABEL[n], s, paper[rid].value, ours, spread, rec.status])
-            elif rid in paper:
-                rec = out.result(rid, ours, "-", note=note) if paper[rid].admits(ours, paper[rid].tolerance) else \
-                    out.result(rid, ours, "-", status="differs",
-                               note=note + "; " + ratio_reason(n, s, ours, paper[rid].value, prefix))
-                rows.append([LABEL[n], s, paper[rid].value, ours, spread, rec.status])
-            else:
-                src = paper.get(rid.replace("mpc_pe_bias", "mpc_pe"))
-                out.result(rid, ours, "-", note="variant; " + note + (f"; the source's MPC with PE: {src.value:.3f}"
-                                                                      if src else ""))
-                rows.append([LABEL[n], s, src.value if src else None, ours, spread, "(variant)"])
-    return rows
-
-
-def ratio_reason(n, s, ours, src, prefix="mpc.dryden"):
-    more = "above" if ours > src else "below"
-    if prefix == "mpc.crippled" and src > 1.5:
-        return (f"ours {more} the source's: the source's crippled {LABEL[n]} is {src:.2f} times the healthy "
-                "no-GLA RMS, so its (undescribed) damage changes the aircraft itself or destabilises its loop; "
-                "a loss of control effectiveness (ours) cannot do that with surfaces limited to 10 deg")
-    if n in ("lqr", "mpc") and src > 1:
-        return (f"ours {more} the source's; the source's plain MPC and LQR raise the RMS "
-                f"{'load factor' if s == 'load_factor' else 'stress'} above no GLA, ours "
-                f"{'do' if ours > 1 else 'do not'}: its weights, model and sample time are unknown")
-    return f"ours {more} the source's: its weights, model, preview and sample time are unknown"
+    return recorded(gla_ledger.ratio_rows(stats, names, prefix, paper, LABEL))
 
 
 rows = ratio_rows(stats, NAMES, "mpc.dryden")
@@ -503,26 +385,8 @@ for n in NAMES:
 
 
 def ratio_figure(stats, names, prefix, fname, title):
-    fig, axes = plt.subplots(1, 2, figsize=(7, 3.2), sharey=True)
-    arrays = {}
-    for ax, s in zip(axes, ("load_factor", "root_stress")):
-        i = gla.SIGNALS.index(s)
-        x = np.arange(len(names))
-        ours = np.array([stats[n].mean("rms", s) / stats["no_gla"].mean("rms", s) for n in names])
-        err = np.array([np.std(stats[n].ratio_rms[:, i], ddof=1) for n in names])
-        src = np.array([paper[f"{prefix}.{n}.{s}.rms_ratio_to_no_gla"].value
-                        if f"{prefix}.{n}.{s}.rms_ratio_to_no_gla" in paper else np.nan for n in names])
-        ax.bar(x, ours, yerr=err, color=[COLOR[n] for n in names], alpha=0.8, capsize=3, label="ours")
-        ax.plot(x, src, "k_", ms=18, mew=2, label="source")
-        ax.axhline(1.0, color="k", lw=0.6)
-        ax.set_xticks(x, [LABEL[n].replace(" with ", "\nwith ") for n in names], fontsize=7)
-        ax.set_title(s.replace("_", " "), fontsize=9)
-        arrays[f"{s}_ours"], arrays[f"{s}_std"], arrays[f"{s}_source"] = ours, err, src
-    axes[0].set_ylabel("RMS / RMS without GLA")
-    axes[0].legend(fontsize=7)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    out.figure(fig, fname, **arrays)
+    arrays = gla_ledger.ratio_arrays(stats, names, prefix, paper)
+    out.figure(gla_plots.ratio_figure(arrays, names, title, STYLES), fname, **arrays)
     plt.show()
 
 
@@ -535,7 +399,7 @@ ratio_figure(stats, NAMES, "mpc.dryden", "dryden_ratios",
 
 # %%
 p_best = best_preview["mpc_pe"]
-dry_p = gla.dryden_runs(setup, ctrls, design, names=("mpc_pe",), preview_steps=p_best)
+dry_p = gla.dryden_runs(setup, ctrls, design, names=("mpc_pe",), preview_steps=p_best, mapper=map_cases)
 stats_p = gla.dryden_statistics({**dry_p, "no_gla": dry["no_gla"]})
 for s in ("load_factor", "root_stress"):
     i = gla.SIGNALS.index(s)
@@ -592,7 +456,7 @@ red_c = gla.stress_reductions(runs_c, [figure_duration])
 for n in CRIP[1:]:
     out.result(f"mpc.crippled.stress_reduction.{n}.{KEY[figure_duration]}", red_c[(n, figure_duration)], "%",
                note="crippled aircraft, 1-cos gust (not printed in the source)")
-dry_c = gla.dryden_runs(setup, ctrls, design, names=CRIP, plant_d=crip)
+dry_c = gla.dryden_runs(setup, ctrls, design, names=CRIP, plant_d=crip, mapper=map_cases)
 stats_c = gla.dryden_statistics(dry_c)
 dryden_table(stats_c, list(CRIP), "mpc.crippled", "crippled",
              f"Crippled aircraft: average RMS and peak over {N_REAL} Dryden realisations (slide 49); no-GLA row: "
@@ -605,8 +469,8 @@ for s in ("load_factor", "root_stress"):
     rid = f"mpc.crippled.mpc_pe.{s}.rms_ratio_to_lqr"
     note = f"ratio of the averages over {N_REAL} realisations; per-realisation {per.min():.3f}..{per.max():.3f}"
     rec = out.result(rid, ours, "-", note=note) if paper[rid].admits(ours, paper[rid].tolerance) else \
-        out.result(rid, ours, "-", status="differs", note=note + "; " + ratio_reason("mpc_pe", s, ours,
-                                                                                     paper[rid].value, "mpc.crippled"))
+        out.result(rid, ours, "-", status="differs", note=note + "; " + gla_ledger.ratio_reason(
+            "mpc_pe", s, ours, paper[rid].value, LABEL["mpc_pe"], "mpc.crippled"))
     rows.append(["MPC with PE / LQR", s, paper[rid].value, ours, float(np.std(per, ddof=1)), rec.status])
 out.table("crippled_ratios", ["controller", "signal", "source RMS ratio", "ours", "std over realisations", "status"],
           rows, caption="Crippled aircraft: RMS relative to no GLA (the source's reference: slide 46's healthy "
@@ -725,16 +589,22 @@ x0 = np.zeros(nmp_model.n_states)
 x0[setup.model.state_names.index("w")] = 1.0
 rows, sims = [], {}
 ROUNDOFF_M = 1e-6                     # m: altitudes below this are round-off of the inverting controller
-for Np, Nu in nmp_horizons:
-    for R in nmp_input_weights:
-        c = MpcController(nmp_model, Np, Nu, 1.0, R)
-        rho = closed_loop_spectral_radius(c)
-        sim = simulate_closed_loop(nmp_model.sys, c, x0, None, nmp_steps)
-        sims[(Np, Nu, R)] = sim
-        peak = float(np.abs(sim.y[5:, 0]).max())
-        # perfect inversion leaves round-off (1e-7 m, machine-dependent): shown as the bound it meets
-        rows.append([Np, Nu, R, rho, peak if peak >= ROUNDOFF_M else f"< {ROUNDOFF_M:g}",
-                     float(np.degrees(np.abs(sim.u).max()))])
+
+
+def nmp_case(case):
+    """One (Np, Nu, R) of slide 51: the unconstrained MPC's spectral radius and its closed-loop run from x0."""
+    Np, Nu, R = case
+    c = MpcController(nmp_model, Np, Nu, 1.0, R)
+    return closed_loop_spectral_radius(c), simulate_closed_loop(nmp_model.sys, c, x0, None, nmp_steps)
+
+
+nmp_cases = [(Np, Nu, R) for Np, Nu in nmp_horizons for R in nmp_input_weights]
+for (Np, Nu, R), (rho, sim) in zip(nmp_cases, map_cases(nmp_case, nmp_cases)):
+    sims[(Np, Nu, R)] = sim
+    peak = float(np.abs(sim.y[5:, 0]).max())
+    # perfect inversion leaves round-off (1e-7 m, machine-dependent): shown as the bound it meets
+    rows.append([Np, Nu, R, rho, peak if peak >= ROUNDOFF_M else f"< {ROUNDOFF_M:g}",
+                 float(np.degrees(np.abs(sim.u).max()))])
 out.table("nmp", ["Np", "Nu", "R [1/rad^2]", "closed-loop spectral radius", "max |altitude| after 0.1 s [m]",
                   "max |elevator| [deg]"], rows,
           caption=f"Slide 51 on the HALE elevator -> altitude channel (discrete NMP zero {z_nmp:.4f}); the open "
@@ -840,10 +710,8 @@ plt.show()
 # %%
 def claim(cid, values=None, observed=None, why=""):
     """Evaluate one claim; when it does not hold, record it 'contradicted' with the reason ``why``."""
-    form = out.source(cid).form
-    if form.evaluate(values, None, observed).holds:
-        return out.claim(cid, values=values, observed=observed, note=why)
-    return out.claim(cid, values=values, observed=observed, status="contradicted", note=why)
+    status = claim_status(out.source(cid).form, values=values, observed=observed)
+    return out.claim(cid, values=values, observed=observed, status=status, note=why)
 
 
 for Lg in gust_durations:

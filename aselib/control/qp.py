@@ -385,6 +385,25 @@ class DaqpQp:
         self.n_variables, self.n_constraints = n, A.shape[0]
         self.last_multipliers = np.zeros(A.shape[0])
 
+    def __getstate__(self):
+        # the DAQP workspace is a C object: a copy (another process of a sweep) sets it up again from P, A, l, u,
+        # so it starts from an empty active set (the solution is the same to round-off; only the iterations differ)
+        state = {k: v for k, v in self.__dict__.items() if k != "_model"}
+        state["_settings"] = dict(self._model.settings)
+        return state
+
+    def __setstate__(self, state):
+        settings = state.pop("_settings")
+        self.__dict__.update(state)
+        n = self._P.shape[0]
+        A = np.vstack([np.eye(n), self._A_general]) if self._simple else self._A_general
+        self._model = daqp.Model()
+        flag, _ = self._model.setup(self._P, np.zeros(n), self._A_general, self._clip(self._u), self._clip(self._l),
+                                    np.zeros(A.shape[0], dtype=np.int32))
+        if flag < 0:
+            raise QpError(f"DAQP setup failed on unpickling: exit flag {flag}")
+        self._model.settings = settings
+
     @staticmethod
     def _clip(b):
         # DAQP treats |b| >= 1e30 as no bound; keep infinities out of its arithmetic.

@@ -24,6 +24,7 @@ The setting (the source gives none of it; the notebook's data file states every 
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import control as ct
@@ -424,31 +425,46 @@ def stress_reductions(runs: dict, durations, names=None) -> dict:
     return table
 
 
+def _mapped(mapper, func, cases) -> list:
+    """``[func(c) for c in cases]`` through ``mapper(func, cases)`` when one is given (e.g.
+    ``aselib.pipeline.sweep.map_cases``, which runs the independent cases in parallel and keeps their order)."""
+    cases = list(cases)
+    return [func(c) for c in cases] if mapper is None else list(mapper(func, cases))
+
+
 def dryden_runs(setup: GlaSetup, controllers: dict, design: GlaDesign, *, names=CONTROLLERS, plant_d=None,
-                sigma_w: float | None = None, preview_steps: int = 0) -> dict:
+                sigma_w: float | None = None, preview_steps: int = 0, mapper=None) -> dict:
     """Seeded Dryden realisations (seeds 0..n-1, sigma_w = the design's gust amplitude unless given):
-    {controller: [GlaRun per seed]}; ``preview_steps`` gust samples told ahead to the MPCs."""
+    {controller: [GlaRun per seed]}; ``preview_steps`` gust samples told ahead to the MPCs. Each controller flies
+    all realisations in seed order; ``mapper(func, cases)`` (optional) maps that over the controllers."""
     from aselib.dynamics.gusts import dryden_time_series
 
     sigma = design.gust_amplitude if sigma_w is None else sigma_w
     n = int(round(design.dryden_duration / setup.dt))
     gusts_ = [dryden_time_series(design.dryden_duration, setup.dt, design.speed, sigma, design.dryden_scale_length,
                                  seed).w[:n] for seed in range(design.dryden_realisations)]
-    return {name: [run_gla(setup, controllers[name], g, plant_d=plant_d, preview_steps=preview_steps)
-                   for g in gusts_] for name in names}
+    one = functools.partial(_dryden_case, setup, gusts_, plant_d, preview_steps)
+    names = list(names)
+    return dict(zip(names, _mapped(mapper, one, [controllers[name] for name in names])))
 
 
-def input_weight_sweep(setup: GlaSetup, design: GlaDesign, scales, durations, *, solver: str = "daqp") -> np.ndarray:
+def _dryden_case(setup, gusts_, plant_d, preview_steps, controller) -> list:
+    return [run_gla(setup, controller, g, plant_d=plant_d, preview_steps=preview_steps) for g in gusts_]
+
+
+def input_weight_sweep(setup: GlaSetup, design: GlaDesign, scales, durations, *, solver: str = "daqp",
+                       mapper=None) -> np.ndarray:
     """Slide-44 reductions with the input weight R scaled by each of ``scales``: array [scale, controller
-    (lqr, mpc, mpc_pe, mpc_pe_bias), duration] in %."""
-    out = np.zeros((len(scales), len(CONTROLLERS) - 1, len(durations)))
-    for i, s in enumerate(scales):
-        ctrls = design_controllers(setup, design.replace(R=design.R * s), solver=solver)
-        red = stress_reductions(one_minus_cosine_runs(setup, ctrls, design, durations), durations)
-        for j, name in enumerate(CONTROLLERS[1:]):
-            for k, Lg in enumerate(durations):
-                out[i, j, k] = red[(name, float(Lg))]
-    return out
+    (lqr, mpc, mpc_pe, mpc_pe_bias), duration] in %. ``mapper(func, cases)`` (optional) maps over the scales."""
+    durations = [float(Lg) for Lg in durations]
+    rows = _mapped(mapper, functools.partial(_input_weight_case, setup, design, durations, solver), scales)
+    return np.array(rows, dtype=float).reshape(len(rows), len(CONTROLLERS) - 1, len(durations))
+
+
+def _input_weight_case(setup, design, durations, solver, scale) -> list:
+    ctrls = design_controllers(setup, design.replace(R=design.R * scale), solver=solver)
+    red = stress_reductions(one_minus_cosine_runs(setup, ctrls, design, durations), durations)
+    return [[red[(name, Lg)] for Lg in durations] for name in CONTROLLERS[1:]]
 
 
 def spans(values, target: float) -> bool:
@@ -458,18 +474,22 @@ def spans(values, target: float) -> bool:
 
 
 def preview_sweep(setup: GlaSetup, controllers: dict, design: GlaDesign, previews, durations,
-                  names=("mpc", "mpc_pe")) -> np.ndarray:
+                  names=("mpc", "mpc_pe"), *, mapper=None) -> np.ndarray:
     """Slide-44 reductions (%) when the MPCs are told the next p gust samples, p in ``previews`` (0: none):
-    array [preview, controller (``names``), duration]. The no-GLA reference does not depend on p."""
-    out = np.zeros((len(previews), len(names), len(durations)))
+    array [preview, controller (``names``), duration]. The no-GLA reference does not depend on p.
+    ``mapper(func, cases)`` (optional) maps over the previews."""
+    durations = [float(Lg) for Lg in durations]
+    names = tuple(names)
     ref = one_minus_cosine_runs(setup, controllers, design, durations, names=("no_gla",))
-    for i, p in enumerate(previews):
-        runs = {**ref, **one_minus_cosine_runs(setup, controllers, design, durations, names=names, preview_steps=p)}
-        red = stress_reductions(runs, durations, names=names)
-        for j, name in enumerate(names):
-            for k, Lg in enumerate(durations):
-                out[i, j, k] = red[(name, float(Lg))]
-    return out
+    used = {name: controllers[name] for name in names}
+    rows = _mapped(mapper, functools.partial(_preview_case, setup, used, design, durations, names, ref), previews)
+    return np.array(rows, dtype=float).reshape(len(rows), len(names), len(durations))
+
+
+def _preview_case(setup, controllers, design, durations, names, ref, p) -> list:
+    runs = {**ref, **one_minus_cosine_runs(setup, controllers, design, durations, names=names, preview_steps=p)}
+    red = stress_reductions(runs, durations, names=names)
+    return [[red[(name, Lg)] for Lg in durations] for name in names]
 
 
 def crossing(x, y, target: float) -> float:

@@ -306,3 +306,29 @@ def test_variance_share_below_a_cut_frequency():
     assert gla.variance_share_below(fast, 0.02, 1.0) < 0.01
     with pytest.raises(ValueError, match="positive"):
         gla.variance_share_below(fast, 0.02, 0.0)
+
+
+def test_sweeps_mapped_over_processes_equal_the_plain_loops(hale):
+    """The preview, input-weight and Dryden sweeps through aselib.pipeline.sweep.map_cases (two worker processes,
+    the MPCs' DAQP workspaces copied by pickling) give the plain loop's numbers; R x 1 is the design itself."""
+    from aselib.pipeline.sweep import map_cases
+
+    design, setup, ctrls = hale
+    two = lambda func, cases: map_cases(func, cases, workers=2)  # noqa: E731
+    plain = gla.preview_sweep(setup, ctrls, design, [0, 2], [0.5], names=("mpc", "mpc_pe"))
+    mapped = gla.preview_sweep(setup, ctrls, design, [0, 2], [0.5], names=("mpc", "mpc_pe"), mapper=two)
+    np.testing.assert_allclose(mapped, plain, rtol=1e-9, atol=1e-9)
+    assert mapped.shape == (2, 2, 1)
+    weights = gla.input_weight_sweep(setup, design, [1.0, 10.0], [0.5], mapper=two)
+    base = gla.stress_reductions(gla.one_minus_cosine_runs(setup, ctrls, design, [0.5]), [0.5])
+    for j, name in enumerate(gla.CONTROLLERS[1:]):
+        assert weights[0, j, 0] == pytest.approx(base[(name, 0.5)], abs=1e-9)
+    assert weights[1, 2, 0] != pytest.approx(weights[0, 2, 0], abs=1e-3)     # the weight matters
+    short = design.replace(dryden_realisations=2, dryden_duration=3.0)
+    serial = gla.dryden_runs(setup, ctrls, short, names=("no_gla", "mpc_pe"))
+    parallel = gla.dryden_runs(setup, ctrls, short, names=("no_gla", "mpc_pe"), mapper=two)
+    assert list(parallel) == ["no_gla", "mpc_pe"]
+    for name in serial:
+        for a, b in zip(serial[name], parallel[name]):
+            np.testing.assert_allclose(b.y, a.y, rtol=1e-9, atol=1e-9 * np.abs(a.y).max())
+            np.testing.assert_array_equal(b.gust, a.gust)
