@@ -93,6 +93,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from aselib.aircraft.hale import norm_design as hd
+from aselib.aircraft.hale import speed_range
+from aselib.aircraft.hale.norm_plots import ResponseCurve
+from aselib.aircraft.hale.norm_plots import case_figure as case_figure_of
 from aselib.control import norm_lmi as nl
 from aselib.control import norm_checks as ck
 from aselib.control import dscaling
@@ -325,13 +328,11 @@ print("LFT small-gain route:", lft_message)
 # each accepted point verified by the scaled closed loop's H∞ norm).
 
 # %%
-NEUTRAL = 3e-4     # 1/s: slowest poles this close to the axis (time constants above 55 min) are the neutral speed mode;
-#                   their sign and size are solver round-off (they changed between runs), so they are reported as such
+NEUTRAL = speed_range.NEUTRAL_POLE   # 1/s: the neutral speed mode (its sign and size are solver round-off)
 
 
-def dense_worst_pole(K_physical, feedback="state", speeds=np.linspace(fit_speeds[0], fit_speeds[-1], 31)):
-    P_design = design_plant(V0)
-    return max(hd.closed_loop_poles(K_physical, P_design, design_plant(V), feedback).real.max() for V in speeds)
+def dense_worst_pole(K_physical, speeds=np.linspace(fit_speeds[0], fit_speeds[-1], 31)):
+    return speed_range.worst_pole(K_physical, design_plant, V0, speeds)
 
 
 try:
@@ -345,8 +346,7 @@ try:
     reach = scaled.reach
     certified = (V0 * (1 - speed_scale * reach), V0 * (1 + speed_scale * reach))
     worst_certified = dense_worst_pole(family.physical_gain(scaled.K), speeds=np.linspace(*certified, 17))
-    on_real = ("slowest pole within 3e-4 1/s of the axis: the neutral speed mode" if abs(worst_certified) < NEUTRAL
-               else f"max Re(pole) = {worst_certified:.2g} 1/s")
+    on_real = speed_range.describe_worst_pole(worst_certified)
     scaled_message += (f"; it certifies the fitted model for |dV| < {reach:.3g}, {certified[0]:.1f}-{certified[1]:.1f} "
                        f"m/s (its gain on the real models there: {on_real})")
     out.result("mixnorm.lft.dscaled_certified_speed_min", certified[0], "m/s",
@@ -407,20 +407,12 @@ out.result("mixnorm.guaranteed.certified_speed_max", guaranteed_range[1], "m/s",
 # feedback stabilise every vertex, so an infeasibility certificate rules that out for the polygon.
 
 # %%
-def polytope_route(V_min, V_max):
-    try:
-        d = nl.synthesize(family.polygon_plants(V_min, V_max, polygon_tangents), mixed_specs, solver=solver,
-                          accept_inaccurate=True)
-    except LmiError as exc:
-        return None, str(exc)
-    worst = dense_worst_pole(family.physical_gain(d.K), speeds=np.linspace(V_min, V_max, 17))
-    on_real = ("slowest pole within 3e-4 1/s of the axis: the neutral speed mode" if abs(worst) < NEUTRAL
-               else f"max Re(pole) = {worst:.2g} 1/s")
-    return d, f"gain found ({d.solution.status}); on the real models {V_min:.1f}-{V_max:.1f} m/s: {on_real}"
-
-
-full_polytope, full_polytope_message = polytope_route(fit_speeds[0], fit_speeds[-1])
-reduced_polytope, reduced_polytope_message = polytope_route(*guaranteed_range)
+full_route = speed_range.polytope_route(family, fit_speeds[0], fit_speeds[-1], polygon_tangents, mixed_specs,
+                                        dense_worst_pole, solver=solver)
+reduced_route = speed_range.polytope_route(family, *guaranteed_range, polygon_tangents, mixed_specs, dense_worst_pole,
+                                           solver=solver)
+full_polytope, full_polytope_message = full_route.design, full_route.message
+reduced_polytope, reduced_polytope_message = reduced_route.design, reduced_route.message
 print("polytope, fitted range:", full_polytope_message)
 print("polytope, guaranteed range:", reduced_polytope_message)
 
@@ -570,57 +562,19 @@ def stable_at(name, V):
 
 
 def cut_index(kind, V, name):
-    """Samples of controller `name`'s response kept in the figure: all for a stable loop; for an unstable one up to
-    where a plotted quantity leaves three times the range of the stable loops' curves (the growth after that is
-    exponential and says nothing; before it the response is a deterministic transient)."""
+    """Samples of controller `name`'s response kept in the figure (all for a stable loop)."""
     r = responses[(kind, V, name)]
     if stable_at(name, V):
         return len(r["t"])
-    stable = [responses[(kind, V, n)] for n in K if stable_at(n, V)]
-    out_of_range = np.zeros(len(r["t"]), dtype=bool)
-    for q in ("load_factor", "altitude", "root_bending_moment"):
-        scale = 3 * max(np.abs(x[q]).max() for x in stable) if stable else np.inf
-        out_of_range |= np.abs(r[q]) > scale
-    return int(np.argmax(out_of_range)) if out_of_range.any() else len(r["t"])
+    return speed_range.cut_index(r, [responses[(kind, V, n)] for n in K if stable_at(n, V)])
 
 
 def case_figure(kind, V):
-    fig, axes = plt.subplots(2, 2, figsize=(7, 7.2))
-    arrays = {}
-    for name in K:
-        color, tag = COLOR[name], ARRAY_TAG[name]
-        r = responses[(kind, V, name)]
-        k = cut_index(kind, V, name)
-        style = "-" if stable_at(name, V) else "--"
-        label = name if stable_at(name, V) else (f"{name}: unstable at {V:g} m/s" +
-                                                 (f", cut at t = {r['t'][k - 1]:.3g} s (x)" if k < len(r["t"]) else ""))
-        t = r["t"][:k]
-        series = {"load_factor": 1 + r["load_factor"][:k], "altitude": r["altitude"][:k],
-                  "root_moment_increment": r["root_bending_moment"][:k]}
-        for ax, q in ((axes[0, 0], "load_factor"), (axes[1, 0], "altitude"), (axes[0, 1], "root_moment_increment")):
-            ax.plot(t, series[q], color=color, ls=style, label=label if q == "load_factor" else None)
-            if k < len(r["t"]):
-                ax.plot(t[-1], series[q][-1], "x", color=color, ms=7)
-        xi = np.vstack([r[f"xi_{i + 1}"][:k] for i in range(n_sim)])
-        max_stress = np.abs(span.stress(ac_sim_trim[V])[:, None] + span.stress(xi)).max(axis=1) / 1e6
-        axes[1, 1].plot(span.y / half_span, max_stress, color=color, ls=style, marker=".", ms=3)
-        arrays.update({f"{tag}_t": t, f"{tag}_load_factor": series["load_factor"], f"{tag}_altitude": series["altitude"],
-                       f"{tag}_root_moment_increment": series["root_moment_increment"],
-                       f"{tag}_max_stress_mpa": max_stress})
-    arrays.update(span_fraction=span.y / half_span)
-    axes[0, 0].set_ylabel("Load factor (g)")
-    axes[1, 0].set_ylabel("Altitude change (m)")
-    axes[0, 1].set_ylabel("Root bending moment increment (N m)")
-    axes[1, 1].set_ylabel("Max. stress (MPa)" + (" (unstable: up to the cut)" if any(not stable_at(n, V) for n in K)
-                                                 else ""))
-    for ax in (axes[0, 0], axes[1, 0], axes[0, 1]):
-        ax.set_xlabel("Time (s)")
-    axes[1, 1].set_xlabel("Span position y/(b/2)")
-    axes[1, 1].set_ylim(bottom=0)
+    curves = [ResponseCurve(name, ARRAY_TAG[name], COLOR[name], responses[(kind, V, name)], stable_at(name, V),
+                            cut_index(kind, V, name)) for name in K]
     what = "Altitude manoeuvre" if kind == "maneuver" else f"1-cos gust, L_g = {gust_length:g} m"
-    fig.suptitle(f"{what}, V = {V:g} m/s (full model)")
-    fig.legend(loc="lower center", ncol=2, fontsize=7.5, frameon=False)   # below the axes: no curve is covered
-    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    fig, arrays = case_figure_of(curves, span, ac_sim_trim[V], half_span, n_sim, V,
+                                 f"{what}, V = {V:g} m/s (full model)")
     out.figure(fig, f"{kind}_{V:g}", **arrays)
     plt.show()
 
@@ -645,12 +599,7 @@ SLIDE_CONTROLLERS = ("H2", "H2/Hg (robust)", "H2/Hg/Hinf (guaranteed)")
 
 
 def envelope(kind, V, quantity):
-    vals = []
-    for name in [n for n in SLIDE_CONTROLLERS if stable_at(n, V)]:
-        r = responses[(kind, V, name)]
-        vals.append({"load_factor": 1 + r["load_factor"], "altitude": r["altitude"],
-                     "root_moment": r["root_bending_moment"], "max_stress": r["max_stress"] / 1e6}[quantity])
-    return float(np.min(vals)), float(np.max(vals))
+    return speed_range.envelope([responses[(kind, V, n)] for n in SLIDE_CONTROLLERS if stable_at(n, V)], quantity)
 
 
 paper = load_paper_file(out.paper_dir / "04_mixed_norm_lmi.yaml")
@@ -673,9 +622,7 @@ for e in paper:
             f"{value:.4g} {e.unit}; range of our curves [{lo:.4g}, {hi:.4g}], slide axis "
             f"[{a_lo:.4g}, {a_hi:.4g}]; ")
     for n in [n for n in SLIDE_CONTROLLERS if stable_at(n, V)]:
-        r = responses[(kind, V, n)]
-        y = {"load_factor": 1 + r["load_factor"], "altitude": r["altitude"], "root_moment": r["root_bending_moment"],
-             "max_stress": r["max_stress"] / 1e6}[quantity]
+        y = speed_range.plotted_quantity(responses[(kind, V, n)], quantity)
         note += f"{n} [{y.min():.4g}, {y.max():.4g}]; "
     if unstable:
         note += f"{', '.join(unstable)} unstable at this speed on our model (diverging, left out of the envelope); "
