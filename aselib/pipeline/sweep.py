@@ -56,15 +56,45 @@ def _worker_start(record_root: str | None) -> None:
 
 
 def _run_case(payload: bytes, case_payload: bytes, record_root: str | None):
-    """In a worker: (result, what the worker read so far)."""
+    """In a worker: (result, what the worker read so far, the warnings the case raised)."""
+    import warnings
+
     import cloudpickle
 
     if record_root:
         install_recorder(record_root)
     func = cloudpickle.loads(payload)
-    result = func(cloudpickle.loads(case_payload))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = func(cloudpickle.loads(case_payload))
+    # A worker's stderr is the runner's terminal, not the notebook: its warnings go back with the result and are
+    # issued again in the calling process, where they land in the notebook's cell output as in a plain loop.
+    raised = [(str(w.message), w.category if _importable(w.category) else UserWarning, w.filename, w.lineno)
+              for w in caught]
     rec = recorder() if record_root else None
-    return cloudpickle.dumps(result), (rec.snapshot() if rec is not None else None)
+    return cloudpickle.dumps(result), (rec.snapshot() if rec is not None else None), raised
+
+
+def _importable(category: type) -> bool:
+    """Whether a warning class can be sent back by reference (a class defined in a notebook cell cannot)."""
+    import importlib
+
+    try:
+        return getattr(importlib.import_module(category.__module__), category.__qualname__) is category
+    except (ImportError, AttributeError):
+        return False
+
+
+# Warnings forwarded from workers are issued through this registry, so each (text, class, line) is shown once,
+# as Python's default filter does for a warning raised in a loop in this process.
+_FORWARDED: dict = {}
+
+
+def _reissue(raised) -> None:
+    import warnings
+
+    for message, category, filename, lineno in raised:
+        warnings.warn_explicit(message, category, filename, lineno, registry=_FORWARDED)
 
 
 @functools.lru_cache(maxsize=None)
@@ -147,8 +177,9 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
                     raise SweepError(f"case {index} ({cases[index]!r}) failed: {type(exc).__name__}: {exc}") \
                         from exc
     results = []
-    for data, reads in outcomes:
+    for data, reads, raised in outcomes:
         results.append(cloudpickle.loads(data))
+        _reissue(raised)
         if reads and rec is not None:
             rec.merge(reads)
     return results

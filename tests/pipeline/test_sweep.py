@@ -65,6 +65,23 @@ def _fails_on_three(case):
     return case
 
 
+def _warning_case(x):
+    import warnings
+
+    warnings.warn(f"case {x} is inaccurate", UserWarning)
+    return x
+
+
+def test_warnings_of_worker_processes_are_issued_in_the_caller(capfd):
+    # A worker's stderr is the runner's terminal; its warnings must come back and be issued here (in a notebook:
+    # into the cell's output), once per case as a plain loop gives them, and not on the workers' stderr.
+    with pytest.warns(UserWarning) as caught:
+        assert map_cases(_warning_case, [1, 2, 3], workers=2) == [1, 2, 3]
+    assert sorted(str(w.message) for w in caught) == ["case 1 is inaccurate", "case 2 is inaccurate",
+                                                      "case 3 is inaccurate"]
+    assert "inaccurate" not in capfd.readouterr().err
+
+
 def test_a_failing_case_is_named():
     for workers in (1, 2):
         with pytest.raises(SweepError, match=r"case 2 \(3\) failed.*three is not allowed"):
