@@ -529,15 +529,10 @@ out.figure(fig, "stability_vs_speed", speed=dense, **{f"{ARRAY_TAG[n]}_{m}": np.
                                                       for n in max_re for m, v in max_re[n].items()})
 
 
-def slowest_pole(values):
-    worst = float(max(values))
-    return (0.0, " (within +-3e-4 1/s of the axis: neutral, saved as 0)") if abs(worst) < NEUTRAL else (worst, "")
-
-
 for name in K:
     tag = TAG[name]
     for model, what in (("full", "full simulation model"), ("reduced", "synthesis model")):
-        value, neutral = slowest_pole(max_re[name][model])
+        value, neutral = speed_range.saved_slowest_pole(max_re[name][model])
         out.result(f"mixnorm.{tag}.max_real_pole_66_96.{model}", value, "1/s",
                    note=f"max over {len(dense)} speeds 66-96 m/s of max Re(pole), {what}{neutral}")
 

@@ -51,6 +51,28 @@ def describe_worst_pole(worst: float) -> str:
     return f"max Re(pole) = {worst:.2g} 1/s"
 
 
+def saved_slowest_pole(max_real_parts: Sequence[float]) -> tuple[float, str]:
+    """The slowest pole over a speed grid as it is saved: 0 when neutral (within :data:`NEUTRAL_POLE` of the axis,
+    where its sign and size are solver round-off), else its value.
+
+    Parameters
+    ----------
+    max_real_parts : sequence of float
+        max Re(pole) at each speed, 1/s.
+
+    Returns
+    -------
+    value : float
+        The saved value, 1/s.
+    remark : str
+        What the note adds: why a neutral pole is saved as 0, or nothing.
+    """
+    worst = float(max(max_real_parts))
+    if abs(worst) < NEUTRAL_POLE:
+        return 0.0, " (within +-3e-4 1/s of the axis: neutral, saved as 0)"
+    return worst, ""
+
+
 @dataclass(frozen=True)
 class PolytopeRoute:
     """The polytopic route over one speed range.

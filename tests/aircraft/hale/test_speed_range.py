@@ -66,3 +66,10 @@ def test_envelope_of_the_plotted_quantities():
         sr.plotted_quantity(a, "pitch")
     with pytest.raises(ValueError, match="at least one"):
         sr.envelope([], "altitude")
+
+
+def test_a_neutral_slowest_pole_is_saved_as_zero_and_said_so():
+    assert sr.saved_slowest_pole([-0.2, 2.9e-4, -1.0]) == (0.0, sr.saved_slowest_pole([-2.9e-4])[1])
+    assert "neutral, saved as 0" in sr.saved_slowest_pole([1e-5])[1]
+    assert sr.saved_slowest_pole([-0.2, -0.05]) == (-0.05, "")
+    assert sr.saved_slowest_pole([3.1e-4, -1.0]) == (3.1e-4, "")
