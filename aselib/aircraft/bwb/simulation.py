@@ -220,6 +220,7 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
     alive = np.ones(B, bool)
     stop_at = np.full(B, nt - 1)
     reasons: list[str | None] = [None] * B
+    whys: list[str | None] = [None] * B                  # the short reason alone (it may hold parentheses)
     refreshes, evaluations = np.zeros(B, int), np.zeros(B, int)
     max_err = np.zeros(B)
     sat_steps = np.zeros(B, int)
@@ -249,6 +250,7 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
     def stop(i, k, why):
         alive[i] = False
         stop_at[i] = k
+        whys[i] = why
         reasons[i] = f"{cases[i].name or f'case {i}'}: diverged at t = {t[k + 1]:.3f} s ({why})"
 
     Xs = np.zeros((B, nt, na))
@@ -296,7 +298,7 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
                               float(sat_steps[i] / max(1, n - 1)), float(max_err[i]), int(refreshes[i]),
                               reasons[i], c.name, {"evaluations": int(evaluations[i])})
         if reasons[i] and on_divergence == "raise":
-            raise SimulationDiverged(reasons[i], float(t[n]), reasons[i].split("(")[-1].rstrip(")"), r)
+            raise SimulationDiverged(reasons[i], float(t[n]), whys[i], r)
         results.append(r)
     return results
 

@@ -1,5 +1,6 @@
 """Nonlinear simulation of the free-flying BWB (aselib.aircraft.bwb.simulation): equilibrium, agreement with the linear
 model for a small gust, batch independence, second-order convergence, divergence handling, bad input."""
+import re
 from pathlib import Path
 
 import numpy as np
@@ -120,6 +121,8 @@ def test_divergence_stops_cleanly_and_names_case_and_time(bwb, lin110):
     with pytest.raises(SimulationDiverged, match=r"open loop 110: diverged at t = 0\.\d+ s \(strain") as info:
         simulate(bwb, [case], t, max_strain=1e-3)
     partial = info.value.response
+    # the short reason is the whole of it, parentheses included (not cut at its last "(")
+    assert re.fullmatch(r"strain deviation beyond 0\.001 1/m \(free strain \d+\)", info.value.reason), info.value.reason
     assert 0 < info.value.time < 0.5 and len(partial.t) < len(t)
     assert np.all(np.isfinite(partial.x))
     # on_divergence="stop": the other member of the batch runs on to the end
