@@ -100,8 +100,7 @@ class JSBSimAircraft:
     Attributes
     ----------
     name : str
-        Meant to be the aircraft name; as the code stands it holds the axis coefficient of the last entry of
-        `DERIVATIVES` (``"Cl"``), because the derivative loop reuses the name of the argument.
+        The JSBSim aircraft name (the folder and file name read, e.g. ``"fokker100"``).
     wing_area : float
         Reference area, m^2.
     span : float
@@ -166,7 +165,7 @@ def load_jsbsim_derivatives(name: str, *, mach: float = 0.74, alpha: float = mat
     Returns
     -------
     JSBSimAircraft
-        Reference data and derivatives (see its ``name`` attribute for a known defect).
+        Reference data and derivatives.
 
     Raises
     ------
@@ -220,11 +219,11 @@ def load_jsbsim_derivatives(name: str, *, mach: float = 0.74, alpha: float = mat
         return value
 
     derivs = {}
-    for key, (name, var, step) in DERIVATIVES.items():
+    for key, (axis_coefficient, var, step) in DERIVATIVES.items():
         hi, lo = dict(base), dict(base)
         hi[var] = base.get(var, 0.0) + step
         lo[var] = base.get(var, 0.0) - step
-        d = (at_cg(hi, name) - at_cg(lo, name)) / (2 * step)
+        d = (at_cg(hi, axis_coefficient) - at_cg(lo, axis_coefficient)) / (2 * step)
         derivs[key] = d
     return JSBSimAircraft(
         name=name, wing_area=float(m.find("wingarea").text) * ft2, span=span, chord=chord,

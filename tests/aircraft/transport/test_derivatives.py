@@ -74,6 +74,7 @@ def test_vlm_and_handbook_agree_on_main_derivatives(vlm):
 
 def test_jsbsim_reader_against_file_constants():
     f = load_jsbsim_derivatives("fokker100", mach=0.74)
+    assert f.name == "fokker100"        # the aircraft's name, not the last axis coefficient differentiated
     assert f.skipped == ()
     assert f.derivatives["Cl_beta"] == pytest.approx(-0.1)
     assert f.derivatives["Cl_p"] == pytest.approx(-0.4)
