@@ -894,7 +894,7 @@ class FlutterResult:
     reduced_speed : float
         U / (b omega_theta) when omega_theta is known, nan otherwise.
     frequency_ratio : float
-        omega / omega_theta; 0 for divergence; nan for flutter when omega_theta is not known.
+        omega / omega_theta (0 for divergence) when omega_theta is known, nan otherwise.
     """
 
     speed: float               # m/s
@@ -969,7 +969,8 @@ def find_flutter(dynamics: SectionDynamics, speed_max: float, *, speed_min: floa
     eps : float, optional
         Flap effectiveness, in (0, 1]. Default 1.
     omega_theta : float, optional
-        Pitch frequency, rad/s, for the reduced speed and frequency ratio (nan without it).
+        Pitch frequency, rad/s, for the reduced speed and frequency ratio (both nan without it, for flutter and
+        divergence alike).
 
     Returns
     -------
@@ -1003,13 +1004,13 @@ def find_flutter(dynamics: SectionDynamics, speed_max: float, *, speed_min: floa
     critical = eig[np.argmax(eig.real)]
     omega = abs(critical.imag)
     kind = "flutter" if omega > 1e-6 * max(1.0, abs(critical)) else "divergence"
+    omega = float(omega) if kind == "flutter" else 0.0
     b = dynamics.section.semichord
     if omega_theta:
         reduced, ratio = speed / (b * omega_theta), omega / omega_theta
     else:
         reduced, ratio = float("nan"), float("nan")
-    return FlutterResult(float(speed), float(omega) if kind == "flutter" else 0.0, kind, reduced,
-                         ratio if kind == "flutter" else 0.0)
+    return FlutterResult(float(speed), omega, kind, reduced, ratio)
 
 
 def flutter_speed(a: float, x_theta: float, r2: float, mu: float, omega_ratio: float, *, semichord: float,

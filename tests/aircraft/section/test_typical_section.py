@@ -286,3 +286,19 @@ def test_stall_lag_step_response_matches_the_closed_form():
                                                            + zeta * omega / omega_d * np.sin(omega_d * s)))
     assert np.max(np.abs(run.state("theta"))) < 1e-6
     np.testing.assert_allclose(run.state("cl2"), closed, atol=2e-5 * deficit)
+
+
+def test_divergence_speed_and_its_ratios():
+    """Elastic axis at 0.6 b aft of mid-chord, centre of mass ahead of it: the section diverges (no flutter) at the
+    speed where the aerodynamic pitch stiffness cancels the spring, rho U^2 b^2 cl_alpha (a + 1/2) = k_theta. Its
+    frequency ratio is 0 when omega_theta is given and, like the reduced speed, nan when it is not."""
+    section = ts.SectionParameters.from_nondimensional(a=0.6, x_theta=-0.2, r2=0.25, mu=20.0, omega_ratio=0.5,
+                                                       semichord=1.0, density=1.0, omega_theta=1.0)
+    dynamics = ts.SectionDynamics(section, "unsteady")
+    analytic = math.sqrt(section.k_theta / (section.density * section.semichord ** 2 * section.cl_alpha * 1.1))
+    known = ts.find_flutter(dynamics, 10.0, speed_min=0.2, omega_theta=1.0)
+    unknown = ts.find_flutter(dynamics, 10.0, speed_min=0.2)
+    assert known.kind == unknown.kind == "divergence"
+    assert known.speed == pytest.approx(analytic, rel=1e-8)
+    assert known.omega == 0.0 and known.frequency_ratio == 0.0 and known.reduced_speed == pytest.approx(analytic)
+    assert math.isnan(unknown.reduced_speed) and math.isnan(unknown.frequency_ratio)
