@@ -65,7 +65,7 @@ from aselib.aircraft.transport import autopilot as ap
 from aselib.aircraft.transport import derivatives as de
 from aselib.aircraft.transport.geometry import FT, cg_x, inertia_from_gyration, load_aircraft, wing, htail, vtail
 from aselib.dynamics.atmosphere import isa
-from aselib.control.block_diagram import autopilot_diagram
+from aselib.aircraft.transport.autopilot import autopilot_diagram
 from aselib.aircraft.transport.jsbsim_models import load_jsbsim_derivatives
 from aselib.aircraft.transport.jsbsim_linear import jsbsim_cruise_modes
 from aselib.aircraft.transport.linear_model import modes

@@ -29,6 +29,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from aselib.aircraft.transport.six_dof import IX, AircraftModel, EnvelopeError, Linearization, SixDofTrim, check_altitude_command
+from aselib.control.block_diagram import Diagram
 from aselib.dynamics.atmosphere import G0, isa
 
 DEG = math.pi / 180
@@ -823,3 +824,92 @@ def step_metrics(t, y, y0: float, y_command: float, *, window: float = 30.0) -> 
     tail = y[t >= t[-1] - window]
     sse = abs(float(np.mean(tail)) - y_command) / abs(delta) * 100
     return StepMetrics(over, sse, window)
+
+
+def autopilot_diagram(ax) -> np.ndarray:
+    """The altitude-hold / auto-throttle / heading-hold / yaw-damper loops of this module, as a block diagram.
+
+    Talk slide 97, 'Simulation Block'.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 2)
+        The anchor points drawn (saved with the figure).
+    """
+    d = Diagram(ax, 100, 62)
+    ac_x, ac_w = 91, 11
+    d.box(ac_x, 31, ac_w, 56, "CRJ200\nnonlinear\n6-DOF\n\nRigid-\nBody6DOF\nVLM aero\nISA\nengines",
+          color="#f5e6cc")
+    left = ac_x - ac_w / 2 - 0.3
+    fb = left - 5          # x of the feedback labels
+
+    def feedback(y_line, x_to, y_to, label):
+        d.arrow((left, y_line), (x_to, y_line), (x_to, y_to - 1.3))
+        d.text(fb, y_line + 0.5, label, ha="center", va="bottom")
+
+    # altitude / climb rate / pitch (top)
+    y = 53
+    d.text(0.3, y + 0.8, r"$h_c$", va="bottom")
+    d.junction(5, y)
+    d.arrow((0.5, y), (3.7, y))
+    d.box(12.5, y, 8, 5, "$k_h$, sat\n$\\pm\\dot h_{max}$")
+    d.arrow((6.3, y), (8.5, y))
+    d.junction(24, y)
+    d.arrow((16.5, y), (22.7, y), label=r"$\dot h_c$", dy=1.4)
+    d.box(31.5, y, 8, 5, "PI\n$\\dot h$ loop")
+    d.arrow((25.3, y), (27.5, y))
+    d.junction(42, y)
+    d.arrow((35.5, y), (40.7, y), label=r"$\theta_c$", dy=1.4)
+    d.box(51, y, 9, 5, "$k_\\theta$, $k_q$\npitch attitude")
+    d.arrow((43.3, y), (46.5, y))
+    d.box(67, y, 8, 5, "elevator\nactuator")
+    d.arrow((55.5, y), (63, y), label=r"$\delta_{e,c}$", dy=1.4)
+    d.arrow((71, y), (left, y), label=r"$\delta_e$", dy=1.4)
+    feedback(y - 6, 42, y, r"$\theta,\ q$")
+    feedback(y - 9, 24, y, r"$\dot h$")
+    feedback(y - 12, 5, y, r"$h$")
+
+    # auto-throttle
+    y = 34
+    d.text(0.3, y + 0.8, r"$V_c$", va="bottom")
+    d.junction(5, y)
+    d.arrow((0.5, y), (3.7, y))
+    d.box(19, y, 12, 5, "PI auto-throttle")
+    d.arrow((6.3, y), (13, y))
+    d.box(42, y, 13, 5, "engine lag $\\tau_e$\n$T = n\\,T_{max}(h, M)$")
+    d.arrow((25, y), (35.5, y), label=r"$n_c$", dy=1.4)
+    d.arrow((48.5, y), (left, y), label="thrust", dy=1.4)
+    feedback(y - 5, 5, y, r"$V$")
+
+    # heading / bank (lower)
+    y = 21
+    d.text(0.3, y + 0.8, r"$\psi_c$", va="bottom")
+    d.junction(5, y)
+    d.arrow((0.5, y), (3.7, y))
+    d.box(12.5, y, 8, 5, "$k_\\psi$, sat\n$\\pm\\phi_{max}$")
+    d.arrow((6.3, y), (8.5, y))
+    d.junction(24, y)
+    d.arrow((16.5, y), (22.7, y), label=r"$\phi_c$", dy=1.4)
+    d.box(33, y, 9, 5, "$k_\\phi$, $k_p$\nbank angle")
+    d.arrow((25.3, y), (28.5, y))
+    d.box(67, y, 8, 5, "aileron\nactuator")
+    d.arrow((37.5, y), (63, y), label=r"$\delta_{a,c}$", dy=1.4)
+    d.arrow((71, y), (left, y), label=r"$\delta_a$", dy=1.4)
+    feedback(y - 5, 24, y, r"$\phi,\ p$")
+    feedback(y - 8, 5, y, r"$\psi$")
+
+    # yaw damper / turn coordination
+    y = 4.5
+    d.box(38, y, 33, 5, "yaw damper: washout of $r - g \\sin\\phi \\cos\\theta / V$\n"
+          "turn coordination: $-k_\\beta\\,\\beta$", color="#e3f0dc")
+    d.box(67, y, 8, 5, "rudder\nactuator")
+    d.arrow((54.8, y), (63, y), label=r"$\delta_{r,c}$", dy=1.4)
+    d.arrow((71, y), (left, y), label=r"$\delta_r$", dy=1.4)
+    d.arrow((left, 10), (18, 10), (18, y), (21.5, y))
+    d.text(fb, 10.5, r"$r,\ \phi,\ \beta$", ha="center", va="bottom")
+    return np.array(d.anchors)

@@ -102,3 +102,23 @@ def test_simulation_reports_leaving_the_envelope(nominal_design):
     g = replace(nominal_design.gains, hdot_max=100.0, theta_authority=math.radians(25), k_hdot=0.2)
     with pytest.raises(a6.EnvelopeError):
         ap.simulate(model, trim, g, ap.Manoeuvre(altitude=H1), t_final=30.0)
+
+
+def test_autopilot_diagram_draws_every_loop_into_the_aircraft_box():
+    """The block diagram of the control laws: every point inside its 100 x 62 drawing, and the elevator, thrust,
+    aileron and rudder lines each ending on the aircraft box's left edge (x = 91 - 11/2 - 0.3)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from aselib.aircraft.transport.autopilot import autopilot_diagram
+
+    fig, ax = plt.subplots()
+    try:
+        anchors = autopilot_diagram(ax)
+    finally:
+        plt.close(fig)
+    assert anchors.shape[1] == 2 and np.all((anchors >= 0) & (anchors <= [100, 62]))
+    edge = 91 - 11 / 2 - 0.3
+    inputs = {round(y, 6) for x, y in anchors if abs(x - edge) < 1e-12}
+    assert {53.0, 34.0, 21.0, 4.5} <= inputs
