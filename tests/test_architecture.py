@@ -107,9 +107,112 @@ def test_nothing_imports_a_notebook():
     assert not bad, bad
 
 
+def _private(name: str) -> bool:
+    return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+
+
+def _internal_of(dst: str, src: str) -> bool:
+    """Whether `dst` is a private (``_underscore``) module of `src`'s own package, whose names `src` may use."""
+    package, _, last = dst.rpartition(".")
+    return _private(last) and package == src.rpartition(".")[0]
+
+
 def test_no_private_name_is_imported_from_another_module():
     bad = [f"{src} line {line} imports {n} from {dst}" for src, dst, names, line in _edges()
-           for n in names if n.startswith("_") and dst != src]
+           for n in names if _private(n) and dst != src and not _internal_of(dst, src)]
+    assert not bad, bad
+
+
+def _defined_private_names(tree: ast.AST) -> tuple[set[str], set[str]]:
+    """(private names a module defines at top level, private attributes its classes define or assign).
+
+    Class attributes are the methods and class-level names of the module's classes and every ``self._x = ...``
+    (or ``cls._x``) assignment in its code."""
+    top, members = set(), set()
+    for node in getattr(tree, "body", []):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            top.add(node.name)
+        elif isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            top |= {t.id for t in targets if isinstance(t, ast.Name)}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ClassDef):
+            for item in node.body:
+                if isinstance(item, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    members.add(item.name)
+                elif isinstance(item, (ast.Assign, ast.AnnAssign)):
+                    targets = item.targets if isinstance(item, ast.Assign) else [item.target]
+                    members |= {t.id for t in targets if isinstance(t, ast.Name)}
+        elif isinstance(node, ast.Attribute) and isinstance(node.ctx, ast.Store) and isinstance(
+                node.value, ast.Name) and node.value.id in ("self", "cls"):
+            members.add(node.attr)
+    return {n for n in top if _private(n)}, {n for n in members if _private(n)}
+
+
+def _bindings(path: Path) -> dict[str, str]:
+    """Names a file binds to aselib modules or objects by import -> the dotted name imported."""
+    tree = ast.parse(path.read_text(), filename=str(path))
+    here = module_name(path).split(".")
+    package = here if path.name == "__init__.py" else here[:-1]
+    bound = {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith("aselib"):
+                    bound[alias.asname or "aselib"] = alias.name if alias.asname else "aselib"
+        elif isinstance(node, ast.ImportFrom):
+            base = package[: len(package) - node.level + 1] if node.level else []
+            target = ".".join(base + ([node.module] if node.module else []))
+            if target.startswith("aselib"):
+                for alias in node.names:
+                    bound[alias.asname or alias.name] = f"{target}.{alias.name}"
+    return bound
+
+
+def private_accesses(path: Path, owners: dict[str, set[str]]) -> list[str]:
+    """Attribute accesses ``x._name`` in a file that reach another aselib module's private name.
+
+    Two kinds are found: ``x`` is a name the file imported from aselib (a module or one of its objects), e.g.
+    ``frames._vector``; or ``x`` is anything but ``self``/``cls``/``super()`` and ``_name`` is defined only in
+    other aselib modules (`owners`: private name -> the modules defining it), e.g. ``model._check(...)`` on another
+    module's class. A private module of the file's own package may be used. (Without types the reader cannot tell
+    ``other._x`` from an access to the file's own ``_x`` when both modules define that name.)"""
+    tree = ast.parse(path.read_text(), filename=str(path))
+    here = module_name(path)
+    imported = _bindings(path)
+    bad = []
+    for node in ast.walk(tree):
+        if not (isinstance(node, ast.Attribute) and _private(node.attr)):
+            continue
+        base = node.value
+        if isinstance(base, ast.Name) and base.id in ("self", "cls") or (
+                isinstance(base, ast.Call) and isinstance(base.func, ast.Name) and base.func.id == "super"):
+            continue
+        if isinstance(base, ast.Name) and base.id in imported:
+            origin = imported[base.id]
+            module = origin if origin in MODULES else origin.rpartition(".")[0]
+            if module != here and not _internal_of(module, here):
+                bad.append(f"{here} line {node.lineno}: {base.id}.{node.attr} ({origin})")
+            continue
+        defined_in = owners.get(node.attr, set())
+        if defined_in and here not in defined_in and not any(_internal_of(m, here) for m in defined_in):
+            bad.append(f"{here} line {node.lineno}: {ast.unparse(node)} (a private name of {', '.join(sorted(defined_in))})")
+    return bad
+
+
+def _private_name_owners() -> dict[str, set[str]]:
+    """Private names defined in aselib modules (top level or class member) -> the modules defining each."""
+    owners: dict[str, set[str]] = {}
+    for name, path in MODULES.items():
+        top, members = _defined_private_names(ast.parse(path.read_text(), filename=str(path)))
+        for n in top | members:
+            owners.setdefault(n, set()).add(name)
+    return owners
+
+
+def test_no_private_name_of_another_module_is_accessed():
+    owners = _private_name_owners()
+    bad = [b for path in MODULES.values() for b in private_accesses(path, owners)]
     assert not bad, bad
 
 
@@ -153,3 +256,25 @@ def test_the_checker_sees_a_broken_rule(tmp_path):
         REPO_ROOT = saved
     assert ("aselib.aircraft.hale", ["model"], 1) in found
     assert ("aselib.pipeline.outputs", ["_check_name"], 2) in found
+
+
+def test_the_checker_sees_a_private_access(tmp_path):
+    """A planted module reaching a sibling's private helper through its module, and another module's private method
+    through an object, is reported twice; its own private names and a private module of its package are not."""
+    planted = tmp_path / "aselib" / "dynamics" / "bad.py"
+    planted.parent.mkdir(parents=True)
+    planted.write_text("from aselib.dynamics import frames, _checks\n"
+                       "check = frames._vector\n"
+                       "ok = _checks.vector\n"
+                       "class Own:\n    def _mine(self):\n        return 1\n"
+                       "def use(model, own):\n    own._mine()\n    _checks._helper\n    return model._check(1)\n")
+    global REPO_ROOT
+    saved = REPO_ROOT
+    try:
+        REPO_ROOT = tmp_path
+        found = private_accesses(planted, {"_check": {"aselib.aircraft.transport.six_dof"},
+                                           "_mine": {"aselib.dynamics.bad"}})
+    finally:
+        REPO_ROOT = saved
+    assert found == ["aselib.dynamics.bad line 2: frames._vector (aselib.dynamics.frames)",
+                     "aselib.dynamics.bad line 10: model._check (a private name of aselib.aircraft.transport.six_dof)"]

@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from aselib.dynamics._checks import angle as _angle, vector as _vector
+
 __all__ = [
     "GimbalLockError", "C1", "C2", "C3", "C_BE", "C_EB", "C_WE", "C_EW", "C_BW", "C_WB",
     "S_B", "S_B_inv", "S_W", "S_W_inv", "EulerAngles", "AeroAngles", "FlightPathAngles",
@@ -35,26 +37,6 @@ SINGULAR_TOL = 1e-9
 
 class GimbalLockError(ValueError):
     """The Euler-rate map is singular: the middle angle (theta or gamma) is at +-90 degrees."""
-
-
-def _angle(value, name: str) -> float:
-    """A finite real scalar angle, or an error naming the argument."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a real scalar angle in radians, got {value!r}") from None
-    if not math.isfinite(x):
-        raise ValueError(f"{name} must be finite, got {x}")
-    return x
-
-
-def _vector(value, n: int, name: str) -> np.ndarray:
-    v = np.asarray(value, dtype=float)
-    if v.shape != (n,):
-        raise ValueError(f"{name} must have shape ({n},), got {v.shape}")
-    if not np.all(np.isfinite(v)):
-        raise ValueError(f"{name} must be finite, got {v}")
-    return v
 
 
 # ---------------------------------------------------------------------------------------------------------------

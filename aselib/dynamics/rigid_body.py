@@ -24,6 +24,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from aselib.dynamics import frames
+from aselib.dynamics._checks import angle as _angle, vector as _vec
 
 __all__ = [
     "G0", "SimulationError", "inertia_tensor", "TrajectoryRates", "trajectory_force_equations",
@@ -37,9 +38,6 @@ G0 = 9.80665  # standard gravity [m/s^2]
 
 class SimulationError(RuntimeError):
     """The 6-DOF integration failed, diverged (non-finite state) or hit the Euler-angle singularity."""
-
-
-_vec = frames._vector  # one shape-and-finiteness check for both modules
 
 
 def _positive(value, name: str) -> float:
@@ -154,7 +152,7 @@ def trajectory_force_equations(*, V, gamma, mu, mass, thrust, lift, drag, side_f
     """
     V = _positive(V, "V")
     m = _positive(mass, "mass")
-    gamma, mu = frames._angle(gamma, "gamma"), frames._angle(mu, "mu")
+    gamma, mu = _angle(gamma, "gamma"), _angle(mu, "mu")
     thrust, lift, drag, side_force = (float(f) for f in _vec([thrust, lift, drag, side_force], 4,
                                                              "[thrust, lift, drag, side_force]"))
     cg, sg = math.cos(gamma), math.sin(gamma)

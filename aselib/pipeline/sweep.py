@@ -37,7 +37,18 @@ class SweepError(RuntimeError):
 
 
 def local_workers() -> int:
-    """How many local processes a sweep may use: the runner's share for this notebook, else the cores."""
+    """How many local processes a sweep may use: the runner's share for this notebook, else the cores.
+
+    Returns
+    -------
+    int
+        The number of processes, at least 1: the runner's ``ASELIB_SWEEP_WORKERS`` share when set, else the CPU count.
+
+    Raises
+    ------
+    SweepError
+        If that environment variable is set but is not a whole number.
+    """
     text = os.environ.get(WORKERS_ENV)
     if text:
         try:
@@ -117,6 +128,11 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
         Local processes (default: :func:`local_workers`); ignored on a Dask client.
     client : distributed.Client, optional
         Run on this Dask client; default: the runner's scheduler (``ASELIB_DASK_SCHEDULER``) if set, else local.
+
+    Returns
+    -------
+    list
+        ``func(case)`` for each case, in the order of `cases` (empty for no cases).
 
     Raises
     ------

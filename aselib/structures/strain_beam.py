@@ -895,6 +895,19 @@ class StrainBeam:
 
     # -- properties ---------------------------------------------------------------------------------------------
     @property
+    def mass_stations(self) -> np.ndarray:
+        """Indices of the stations that carry mass (Gauss points of sections with mass, nodes with lumped masses):
+        the stations the mass matrix and the gravity loads are summed over. Integer array, ascending."""
+        return self._mass_stations
+
+    @property
+    def station_inertias(self) -> np.ndarray:
+        """Spatial inertia of every station, shape (n_stations, 6, 6), twist order (v, w): the section's inertia
+        times its Gauss weight at a Gauss point, plus the lumped masses at a node (:func:`rigid_inertia6`, about the
+        station's reference point in its local axes); zero at a station without mass. kg, kg m, kg m^2."""
+        return self._Mb
+
+    @property
     def stiffness_matrix(self) -> np.ndarray:
         """K = blockdiag(L_e diag(EA, GJ, EI_flat, EI_edge)) (strain energy 1/2 (eps-eps0)^T K (eps-eps0))."""
         return self._K

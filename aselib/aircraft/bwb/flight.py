@@ -156,8 +156,8 @@ class FlexibleAircraftBase:
         self.nx = at + self.ns * self.N
         self.nu = self.nc + 1
         self._inflow_A_inv = np.linalg.inv(aero.inflow.A)
-        self._ms = beam._mass_stations
-        self._Mb = beam._Mb[self._ms]
+        self._ms = beam.mass_stations
+        self._Mb = beam.station_inertias[self._ms]
         self._K = beam.stiffness_matrix[np.ix_(self.free, self.free)]
         self._C = beam.damping_matrix[np.ix_(self.free, self.free)]
         self.root_moment_strain = beam.strain_index(root_moment_element[0], root_moment_element[1], 2)

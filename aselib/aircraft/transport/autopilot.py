@@ -756,7 +756,7 @@ def simulate(model: AircraftModel, trim: SixDofTrim, gains: AutopilotGains, mano
     Y = sol.y.T
     outs = np.array([model.outputs(y[:16]) for y in Y])
     for t, y in zip(sol.t, outs):
-        model._check(y[1], y[2], y[0] / isa(y[3]).speed_of_sound, t)
+        model.check_in_envelope(y[1], y[2], y[0] / isa(y[3]).speed_of_sound, t)
     h_c, psi_c = loop.commands(t_final)
     return ClosedLoopResponse(
         t=sol.t, h=outs[:, 3], hdot=outs[:, 4], V=outs[:, 0], alpha=outs[:, 1], beta=outs[:, 2], phi=outs[:, 5],

@@ -214,7 +214,26 @@ class AircraftModel:
         return self._thrust_sl * delta0 * max(lapse, 0.0)
 
     # -- aerodynamics -------------------------------------------------------------------------------------------
-    def _check(self, alpha, beta, mach, t):
+    def check_in_envelope(self, alpha, beta, mach, t):
+        """Refuse a flight condition outside the aerodynamic model's range (stall-free alpha, sideslip, Mach).
+
+        Parameters
+        ----------
+        alpha : float
+            Angle of attack, rad.
+        beta : float
+            Sideslip angle, rad.
+        mach : float
+            Mach number.
+        t : float
+            Time of the condition, s (for the message).
+
+        Raises
+        ------
+        EnvelopeError
+            When alpha is outside [alpha_min, alpha_max], |beta| exceeds beta_max or the Mach number exceeds
+            mach_max of the aircraft's aerodynamic data.
+        """
         a = self.data.aerodynamics
         if not (a.alpha_min <= alpha <= a.alpha_max):
             raise EnvelopeError(f"alpha = {math.degrees(alpha):.2f} deg at t = {t:.2f} s is outside the aerodynamic "
@@ -254,7 +273,7 @@ class AircraftModel:
         altitude = -s.position[2]
         F0, M0, mach = self._loads(aero.V, aero.alpha, aero.beta, s.rates, altitude, self._effectors, 0.0)
         if self.check_envelope:
-            self._check(aero.alpha, aero.beta, mach, t)
+            self.check_in_envelope(aero.alpha, aero.beta, mach, t)
         if self.d.CL_alphadot == 0 and self.d.Cm_alphadot == 0:
             return F0, M0
         vdot = body_force_equations(s.velocity, s.rates, F0 + self.mass * self.rigid.g * s.C_BE[:, 2], self.mass)
