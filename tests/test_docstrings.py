@@ -32,6 +32,7 @@ import pytest
 #: packages (or single modules) whose every public module is checked
 COVERED_PACKAGES: tuple[str, ...] = (
     "aselib.datafile",
+    "aselib.pipeline",
     "aselib.dynamics",
     "aselib.structures",
     "aselib.aero",

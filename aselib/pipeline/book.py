@@ -53,7 +53,17 @@ class BookError(RuntimeError):
 
 @dataclass(frozen=True)
 class Source:
-    """A source document, cited bibliographically."""
+    """A source document, cited bibliographically.
+
+    Attributes
+    ----------
+    key : str
+        The ``seed`` word of data/paper entries: ``"talk"`` or ``"thesis"``.
+    citation : str
+        The bibliographic citation, Markdown.
+    covers : str
+        Which notebooks (and slides) reproduce it.
+    """
 
     key: str           # the `seed` word of data/paper entries: talk | thesis
     citation: str      # Markdown
@@ -74,7 +84,23 @@ SOURCES = (
 
 @dataclass(frozen=True)
 class PageState:
-    """The state of one notebook's last execution, as its page shows it."""
+    """The state of one notebook's last execution, as its page shows it.
+
+    Attributes
+    ----------
+    slug : str
+        The notebook's slug.
+    state : str
+        ``"current"``, ``"stale"``, ``"failed"`` or ``"missing"``.
+    message : str
+        The banner's text: when it ran and, if not current, why.
+    executed : pathlib.Path or None
+        The executed notebook, None when there is none.
+    finished : str
+        When the run ended (UTC), from the run record; empty when unknown.
+    current : bool
+        Whether `state` is ``"current"`` (property).
+    """
 
     slug: str
     state: str          # current | stale | failed | missing
@@ -93,6 +119,25 @@ def notebook_state(notebook: Notebook, executed_dir: Path = EXECUTED_DIR, digest
     Reads the runner's record of the run (written when the notebook finished, removed when a run starts, so an
     interrupted run has none); a run that succeeded is current when the outputs it made (the output folder's
     inputs.json, aselib.pipeline.freshness) still match every input they recorded.
+
+    Parameters
+    ----------
+    notebook : aselib.pipeline.discovery.Notebook
+        The notebook.
+    executed_dir : pathlib.Path, optional
+        Folder of the executed notebooks and run records. Default build/executed.
+    digests : aselib.pipeline.freshness.Digests, optional
+        Digests of the current inputs (shared between notebooks); new ones by default.
+
+    Returns
+    -------
+    PageState
+        The state, with the banner's message.
+
+    Raises
+    ------
+    BookError
+        If the run record is malformed.
     """
     executed = Path(executed_dir) / f"{notebook.slug}.ipynb"
     record_path = run_record_path(Path(executed_dir), notebook.slug)
@@ -122,7 +167,25 @@ _CELL_SPLIT = re.compile(r"(?<!\\)\|")
 
 
 def parse_markdown_table(lines: list[str]) -> tuple[list[str], list[list[str]]]:
-    """(columns, rows) of a pipe table as the project writes them (escaped pipes kept as text)."""
+    """(columns, rows) of a pipe table as the project writes them (escaped pipes kept as text).
+
+    Parameters
+    ----------
+    lines : list of str
+        The table's lines, heading first (the separator line is skipped).
+
+    Returns
+    -------
+    columns : list of str
+        The headings.
+    rows : list of list of str
+        The cells of each row.
+
+    Raises
+    ------
+    BookError
+        For an empty table.
+    """
     rows = []
     for line in lines:
         cells = [c.strip().replace("\\|", "|") for c in _CELL_SPLIT.split(line.strip())[1:-1]]
@@ -135,14 +198,36 @@ def parse_markdown_table(lines: list[str]) -> tuple[list[str], list[list[str]]]:
 
 
 def inline_html(text: str) -> str:
-    """The inline Markdown the tables use (`code`, **bold**) as HTML; everything else escaped."""
+    """The inline Markdown the tables use (`code`, **bold**) as HTML; everything else escaped.
+
+    Parameters
+    ----------
+    text : str
+        A table cell.
+
+    Returns
+    -------
+    str
+        HTML.
+    """
     escaped = html.escape(text)
     escaped = re.sub(r"`([^`]+)`", r"<code>\1</code>", escaped)
     return re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", escaped)
 
 
 def anchor(result_id: str) -> str:
-    """The HTML id of a result's row in a notebook's comparison table."""
+    """The HTML id of a result's row in a notebook's comparison table.
+
+    Parameters
+    ----------
+    result_id : str
+        The result's dotted id.
+
+    Returns
+    -------
+    str
+        ``result-<id>`` with characters outside ``[A-Za-z0-9_.-]`` replaced by ``-``.
+    """
     return "result-" + re.sub(r"[^A-Za-z0-9_.-]", "-", result_id)
 
 
@@ -154,7 +239,28 @@ def _slug(text: str) -> str:
 
 
 def html_table(columns, rows, *, css_class: str, caption: str = "", row_ids=None, link=None) -> str:
-    """An HTML table on one line per row (raw HTML blocks in MyST must hold no blank line)."""
+    """An HTML table on one line per row (raw HTML blocks in MyST must hold no blank line).
+
+    Parameters
+    ----------
+    columns : list of str
+        Headings; shown in the site's reading order (id and status first, long text last).
+    rows : list of list of str
+        Cells (inline Markdown).
+    css_class : str
+        Class of the ``<table>``.
+    caption : str, optional
+        Caption (inline Markdown).
+    row_ids : list of str, optional
+        HTML id of each row (the report links to them).
+    link : callable, optional
+        ``link(id) -> URL or None``: the ``id`` column's cells become links.
+
+    Returns
+    -------
+    str
+        The HTML.
+    """
     parts = [f'<table class="{css_class}">']
     if caption:
         parts.append(f"<caption>{inline_html(caption)}</caption>")
@@ -185,7 +291,18 @@ def _comparison_caption(slug: str) -> str:
 
 
 def page_anchors(nb: nbformat.NotebookNode) -> set[str]:
-    """The result anchors a prepared notebook page holds."""
+    """The result anchors a prepared notebook page holds.
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        The page as :func:`prepare_notebook` made it.
+
+    Returns
+    -------
+    set of str
+        The ids of the result rows in its HTML outputs.
+    """
     found = set()
     for cell in nb.cells:
         for output in cell.get("outputs", []):
@@ -195,7 +312,18 @@ def page_anchors(nb: nbformat.NotebookNode) -> set[str]:
 
 def prepare_notebook(state: PageState) -> nbformat.NotebookNode:
     """The executed notebook as its page shows it: a banner with the state of the run, and the comparison table
-    with an anchor per result (so that the report links to its row)."""
+    with an anchor per result (so that the report links to its row).
+
+    Parameters
+    ----------
+    state : PageState
+        The notebook's state (with its executed notebook).
+
+    Returns
+    -------
+    nbformat.NotebookNode
+        A modified copy of the executed notebook.
+    """
     nb = nbformat.read(state.executed, as_version=4)
     nb = copy.deepcopy(nb)
     kind = {"current": "note", "stale": "warning", "failed": "error", "missing": "warning"}
@@ -245,7 +373,24 @@ def _status_cell(text: str) -> str:
 def write_report_pages(report_text: str, src: Path, states: dict[str, PageState],
                        anchors: dict[str, set[str]]) -> dict[str, dict[str, int]]:
     """report/index.md (the counts) and report/NN_slug.md per section, each id linked to its row on the notebook's
-    page (to the page itself when that run's page lacks the row); returns the status counts per notebook."""
+    page (to the page itself when that run's page lacks the row); returns the status counts per notebook.
+
+    Parameters
+    ----------
+    report_text : str
+        The report's Markdown (:func:`aselib.pipeline.report.build_report`).
+    src : pathlib.Path
+        The site's source folder (``report/`` is created in it).
+    states : dict of str to PageState
+        Each notebook's state, by slug.
+    anchors : dict of str to set of str
+        The result anchors each notebook page holds.
+
+    Returns
+    -------
+    dict of str to dict of str to int
+        Notebook slug -> {status: number of rows}.
+    """
     head, sections = _split_report(report_text)
     counts_text = sections.pop("Summary", "")
     by_title = {title: slug for slug, title in SECTION_TITLES.items()}
@@ -307,6 +452,22 @@ def write_report_pages(report_text: str, src: Path, states: dict[str, PageState]
 
 def write_front_page(src: Path, report_text: str, states: dict[str, PageState], notebooks: list[Notebook],
                      per_notebook: dict[str, dict[str, int]]) -> None:
+    """Write the site's front page ``index.md``: what is reproduced, per section its status counts and page state,
+    the sources and how to run.
+
+    Parameters
+    ----------
+    src : pathlib.Path
+        The site's source folder.
+    report_text : str
+        The report's Markdown.
+    states : dict of str to PageState
+        Each notebook's state, by slug.
+    notebooks : list of aselib.pipeline.discovery.Notebook
+        The notebooks, in order.
+    per_notebook : dict of str to dict of str to int
+        The status counts of :func:`write_report_pages`.
+    """
     _, sections = _split_report(report_text)
     rows = []
     for nb in notebooks:
@@ -374,6 +535,13 @@ api/index
 
 
 def write_sources_page(src: Path) -> None:
+    """Write ``sources.md``: each source document's citation and the notebooks that reproduce it.
+
+    Parameters
+    ----------
+    src : pathlib.Path
+        The site's source folder.
+    """
     lines = ["# Sources", "", "The two documents whose numbers the notebooks reproduce. In the report, the *where* "
              "column names the source by its short name (`talk`, `thesis`) and the slide, page, table or figure.", ""]
     for source in SOURCES:
@@ -383,6 +551,13 @@ def write_sources_page(src: Path) -> None:
 
 def write_api_page(src: Path) -> None:
     # reStructuredText: autosummary generates its stub pages only from directives it finds in .rst sources.
+    """Write ``api/index.rst``, the API reference generated by autosummary from aselib's docstrings.
+
+    Parameters
+    ----------
+    src : pathlib.Path
+        The site's source folder.
+    """
     text = """API reference
 =============
 
@@ -399,7 +574,13 @@ Generated from the docstrings of ``aselib`` (numpydoc), module by module.
 
 
 def sphinx_config() -> dict:
-    """Sphinx settings of the site (written to conf.py)."""
+    """Sphinx settings of the site (written to conf.py).
+
+    Returns
+    -------
+    dict
+        Setting name -> value (``repr`` of each is written to conf.py).
+    """
     return {
         "project": TITLE,
         "author": "the project's contributors",
@@ -451,7 +632,23 @@ _DOUBLE_STAR = re.compile(r"(?:(?<=[\w)\]])|(?<=\()|(?<=, ))\*\*(?=[\w(-])")
 def plain_text_docstring(app, what, name, obj, options, lines: list[str]) -> None:
     """aselib's docstrings are numpydoc in plain text: |x| is an absolute value, x**2 a power and f(**kw) an
     unpacking, not reStructuredText substitutions and bold (which autodoc would turn into broken links). Escaped in
-    place; aselib's docstrings hold no reStructuredText tables."""
+    place; aselib's docstrings hold no reStructuredText tables.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application (unused; the event's signature).
+    what : str
+        Kind of object documented (unused).
+    name : str
+        Its full name (unused).
+    obj : object
+        The object (unused).
+    options : dict
+        The directive's options (unused).
+    lines : list of str
+        The docstring's lines, modified in place.
+    """
     for index, line in enumerate(lines):
         parts = _LITERAL.split(line)              # ``inline literals`` are left as they are
         for k in range(0, len(parts), 2):
@@ -461,13 +658,32 @@ def plain_text_docstring(app, what, name, obj, options, lines: list[str]) -> Non
 
 
 def sphinx_setup(app) -> None:
-    """The site's Sphinx extension hooks (conf.py imports this as its `setup`)."""
+    """The site's Sphinx extension hooks (conf.py imports this as its `setup`).
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application.
+    """
     # before napoleon (priority 500) turns the numpydoc sections into reStructuredText of its own
     app.connect("autodoc-process-docstring", plain_text_docstring, priority=400)
 
 
 def copy_mathjax(target: Path, mathjax_dir: Path = MATHJAX_DIR) -> None:
-    """The parts of Debian's MathJax 2 that its SVG configuration loads."""
+    """The parts of Debian's MathJax 2 that its SVG configuration loads.
+
+    Parameters
+    ----------
+    target : pathlib.Path
+        Folder to create in the built site (``_static/mathjax``).
+    mathjax_dir : pathlib.Path, optional
+        The installed MathJax 2 (Debian's libjs-mathjax by default).
+
+    Raises
+    ------
+    BookError
+        If MathJax is not installed there.
+    """
     if not (mathjax_dir / "MathJax.js").is_file():
         raise BookError(f"MathJax is missing ({mathjax_dir}): install Debian's libjs-mathjax (`./ase.sh setup` does "
                         "it when run as root: apt-get install -y libjs-mathjax)")
@@ -482,7 +698,21 @@ def copy_mathjax(target: Path, mathjax_dir: Path = MATHJAX_DIR) -> None:
 
 @dataclass
 class Book:
-    """What was built."""
+    """What was built.
+
+    Attributes
+    ----------
+    site : pathlib.Path
+        The built site's folder (open its ``index.html``).
+    states : dict of str to PageState
+        Each notebook page's state, by slug.
+    seconds : float
+        Build time, s.
+    warnings : int
+        Number of Sphinx warnings and errors logged.
+    warnings_file : pathlib.Path
+        The Sphinx warnings log.
+    """
 
     site: Path
     states: dict[str, PageState]
@@ -494,7 +724,31 @@ class Book:
 def build_book(figures_dir: Path = REPO_ROOT / "figures", executed_dir: Path = EXECUTED_DIR,
                out: Path = BOOK_DIR, *, notebooks_dir: Path = REPO_ROOT / "notebooks",
                paper_dir: Path = REPO_ROOT / "data" / "paper") -> Book:
-    """Build the site into `out` (replaced) from the executed notebooks and the results in `figures_dir`."""
+    """Build the site into `out` (replaced) from the executed notebooks and the results in `figures_dir`.
+
+    Parameters
+    ----------
+    figures_dir : pathlib.Path, optional
+        The outputs whose results the report shows. Default figures/.
+    executed_dir : pathlib.Path, optional
+        The executed notebooks and run records. Default build/executed.
+    out : pathlib.Path, optional
+        The site folder. Default build/book.
+    notebooks_dir : pathlib.Path, optional
+        The notebooks folder.
+    paper_dir : pathlib.Path, optional
+        The ledger folder, data/paper.
+
+    Returns
+    -------
+    Book
+        What was built.
+
+    Raises
+    ------
+    BookError
+        If sphinx-build fails (and from the steps: a malformed run record, MathJax missing).
+    """
     from sphinx.cmd.build import build_main
 
     start = time.perf_counter()
@@ -542,6 +796,18 @@ def build_book(figures_dir: Path = REPO_ROOT / "figures", executed_dir: Path = E
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Command line: build the site (``python -m aselib.pipeline.book --help``).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0 when built, 1 on a :class:`BookError` (printed).
+    """
     parser = argparse.ArgumentParser(prog="python -m aselib.pipeline.book", description=__doc__.split("\n\n")[0])
     parser.add_argument("--figures", type=Path, default=REPO_ROOT / "figures",
                         help="the outputs whose results the report shows (default figures/)")

@@ -54,7 +54,19 @@ IGNORED = {".lock", "inputs.json"}   # inputs.json: what the run read (aselib.pi
 
 @dataclass
 class Comparison:
-    """Differences between one regenerated notebook folder and its committed reference."""
+    """Differences between one regenerated notebook folder and its committed reference.
+
+    Attributes
+    ----------
+    notebook : str
+        The notebook folder's name (``NN_slug``).
+    problems : list of str
+        Each difference found, naming the file and the entry.
+    checked : int
+        Number of output files compared.
+    ok : bool
+        No problem found (property).
+    """
 
     notebook: str
     problems: list[str] = field(default_factory=list)
@@ -70,7 +82,18 @@ def _close(a: float, b: float, rtol: float = NUMBER_RTOL) -> bool:
 
 
 def declared_tolerance(ref_dir: Path) -> float:
-    """The cross-machine rtol a committed notebook folder declares in results.json (0 when none)."""
+    """The cross-machine rtol a committed notebook folder declares in results.json (0 when none).
+
+    Parameters
+    ----------
+    ref_dir : pathlib.Path
+        The committed notebook folder.
+
+    Returns
+    -------
+    float
+        Its declared ``cross_machine_tolerance`` rtol; 0 when it declares none or has no results.json.
+    """
     path = ref_dir / "results.json"
     if not path.exists():
         return 0.0
@@ -80,7 +103,18 @@ def declared_tolerance(ref_dir: Path) -> float:
 
 def declared_sensitive(ref_dir: Path) -> set[str]:
     """Names of the outputs a committed notebook folder declares round-off sensitive (NotebookOutputs.
-    round_off_sensitive): the portable comparison checks only their structure."""
+    round_off_sensitive): the portable comparison checks only their structure.
+
+    Parameters
+    ----------
+    ref_dir : pathlib.Path
+        The committed notebook folder.
+
+    Returns
+    -------
+    set of str
+        The declared names (array files, tables, result ids); empty when none.
+    """
     path = ref_dir / "results.json"
     if not path.exists():
         return set()
@@ -89,6 +123,26 @@ def declared_sensitive(ref_dir: Path) -> set[str]:
 
 def compare_arrays(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0,
                    structure_only: bool = False) -> list[str]:
+    """Compare the arrays of a regenerated ``.npz`` with the committed one, key by key.
+
+    Parameters
+    ----------
+    new : pathlib.Path
+        The regenerated file.
+    ref : pathlib.Path
+        The committed file of the same name.
+    strict : bool, optional
+        Same-machine tolerances (default) or the portable ones (module docstring).
+    loosen : float, optional
+        The folder's declared cross-machine rtol, used as the portable absolute scale when it is larger. Default 0.
+    structure_only : bool, optional
+        Compare only shapes and where the entries are not finite (a declared round-off-sensitive output).
+
+    Returns
+    -------
+    list of str
+        One line per difference (keys, shape, finiteness, largest absolute difference against the array's scale).
+    """
     atol_scale = ARRAY_ATOL_SCALE if strict else max(PORTABLE_ATOL_SCALE, loosen)
     problems = []
     with np.load(new) as a, np.load(ref) as b:
@@ -115,6 +169,26 @@ def compare_arrays(new: Path, ref: Path, strict: bool = True, loosen: float = 0.
 
 def compare_results(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0,
                     sensitive: frozenset = frozenset()) -> list[str]:
+    """Compare the recorded rows of a regenerated results.json with the committed one: ids, statuses, values.
+
+    Parameters
+    ----------
+    new : pathlib.Path
+        The regenerated file.
+    ref : pathlib.Path
+        The committed file of the same name.
+    strict : bool, optional
+        Same-machine tolerances (default) or the portable ones (module docstring).
+    loosen : float, optional
+        The folder's declared cross-machine rtol, used when looser than the portable one. Default 0.
+    sensitive : frozenset of str, optional
+        Result ids declared round-off sensitive: their values are not compared in the portable comparison.
+
+    Returns
+    -------
+    list of str
+        One line per difference.
+    """
     rtol = NUMBER_RTOL if strict else max(PORTABLE_NUMBER_RTOL, loosen)
     a = json.loads(new.read_text())["results"]
     b = json.loads(ref.read_text())["results"]
@@ -169,7 +243,28 @@ def _same_text(x: str, y: str) -> bool:
 def compare_tables(new: Path, ref: Path, strict: bool = True, loosen: float = 0.0, structure_only: bool = False,
                    sensitive_rows: frozenset = frozenset()) -> list[str]:
     """Cell by cell; a structure-only table, or a row whose first cell names a round-off-sensitive result (the
-    comparison table), is compared with its numbers blanked."""
+    comparison table), is compared with its numbers blanked.
+
+    Parameters
+    ----------
+    new : pathlib.Path
+        The regenerated file.
+    ref : pathlib.Path
+        The committed file of the same name.
+    strict : bool, optional
+        Same-machine tolerances (default) or the portable ones (module docstring).
+    loosen : float, optional
+        The folder's declared cross-machine rtol, used when looser than the portable one. Default 0.
+    structure_only : bool, optional
+        Compare the whole table with its numbers blanked (a declared round-off-sensitive table).
+    sensitive_rows : frozenset of str, optional
+        Result ids whose rows are compared with their numbers blanked (portable comparison only).
+
+    Returns
+    -------
+    list of str
+        One line per differing cell (or one for a different table shape).
+    """
     rtol = NUMBER_RTOL if strict else max(PORTABLE_NUMBER_RTOL, loosen)
     a = list(csv.reader(io.StringIO(new.read_text())))
     b = list(csv.reader(io.StringIO(ref.read_text())))
@@ -185,6 +280,20 @@ def compare_tables(new: Path, ref: Path, strict: bool = True, loosen: float = 0.
 
 
 def compare_pixels(new: Path, ref: Path) -> list[str]:
+    """Compare two PNG figures by the RMS difference of their pixels (0-255 scale).
+
+    Parameters
+    ----------
+    new : pathlib.Path
+        The regenerated figure.
+    ref : pathlib.Path
+        The committed figure.
+
+    Returns
+    -------
+    list of str
+        Empty when the sizes agree and the RMS is at most ``PIXEL_RMS_TOL``; else one line saying why.
+    """
     from matplotlib.testing.compare import calculate_rms
     from matplotlib.image import imread
 
@@ -197,7 +306,22 @@ def compare_pixels(new: Path, ref: Path) -> list[str]:
 
 def compare_folder(new_dir: Path, ref_dir: Path, strict: bool = False) -> Comparison:
     """Compare every output file of one notebook folder with the committed reference folder (module docstring for
-    the portable and strict tolerances)."""
+    the portable and strict tolerances).
+
+    Parameters
+    ----------
+    new_dir : pathlib.Path
+        The regenerated notebook folder.
+    ref_dir : pathlib.Path
+        The committed folder ``figures/NN_slug``.
+    strict : bool, optional
+        Same-machine tolerances; default the portable ones (with the folder's declared loosening).
+
+    Returns
+    -------
+    Comparison
+        The differences and the number of files checked.
+    """
     result = Comparison(ref_dir.name)
     new_files = {p.name for p in new_dir.iterdir() if p.name not in IGNORED}
     ref_files = {p.name for p in ref_dir.iterdir() if p.name not in IGNORED}
@@ -228,6 +352,19 @@ def compare_folder(new_dir: Path, ref_dir: Path, strict: bool = False) -> Compar
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Command line: compare the folders of a regeneration with the committed figures/ (module docstring).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        ``[--strict] NEW_ROOT [NN or slug ...]``; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0 when every compared folder agrees, 1 when one differs or was not regenerated, 2 for no
+        arguments (the usage is printed).
+    """
     argv = sys.argv[1:] if argv is None else argv
     strict = "--strict" in argv
     argv = [a for a in argv if a != "--strict"]

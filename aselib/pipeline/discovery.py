@@ -21,7 +21,19 @@ class NotebookError(ValueError):
 
 @dataclass(frozen=True)
 class Notebook:
-    """One notebook source and the defaults of its parameters cell."""
+    """One notebook source and the defaults of its parameters cell.
+
+    Attributes
+    ----------
+    path : pathlib.Path
+        The jupytext percent file ``notebooks/NN_slug.py``.
+    parameters : dict
+        Name -> default value of its ``parameters`` cell (empty when it has none).
+    slug : str
+        The file's stem, ``NN_slug`` (property).
+    number : str
+        Its two-digit number ``NN`` (property).
+    """
 
     path: Path
     parameters: dict
@@ -46,6 +58,16 @@ def parameters_cell_sources(text: str) -> list[str]:
     ``tags=["parameters"]``) and runs to the next one; jupytext drops the blank lines that end a cell, as here.
     Reading the one cell the runner needs this way keeps the runner's start-up free of jupytext and nbformat (a
     test checks the result against jupytext's on every project notebook).
+
+    Parameters
+    ----------
+    text : str
+        The whole text of a jupytext percent file.
+
+    Returns
+    -------
+    list of str
+        The source of each cell tagged ``parameters`` (code cells only), in file order, without its marker line.
     """
     found, current = [], None
     for line in text.splitlines():
@@ -67,7 +89,24 @@ def parameters_cell_sources(text: str) -> list[str]:
 
 
 def read_parameters(path: Path) -> dict:
-    """The defaults of the cell tagged `parameters` in a jupytext notebook, as a dict name -> value."""
+    """The defaults of the cell tagged `parameters` in a jupytext notebook, as a dict name -> value.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The jupytext percent file.
+
+    Returns
+    -------
+    dict
+        Parameter name -> its literal default; empty for a notebook without a ``parameters`` cell.
+
+    Raises
+    ------
+    NotebookError
+        If more than one cell is tagged ``parameters``, the cell does not parse, or a statement in it is not a
+        ``name = literal`` assignment.
+    """
     cells = parameters_cell_sources(Path(path).read_text(encoding="utf-8"))
     if len(cells) > 1:
         raise NotebookError(f"{path.name}: more than one cell is tagged 'parameters'")
@@ -91,7 +130,23 @@ def read_parameters(path: Path) -> dict:
 
 
 def discover(directory: Path) -> list[Notebook]:
-    """All `NN_slug.py` notebooks in `directory`, in order of their numbers."""
+    """All `NN_slug.py` notebooks in `directory`, in order of their numbers.
+
+    Parameters
+    ----------
+    directory : pathlib.Path
+        The notebooks folder.
+
+    Returns
+    -------
+    list of Notebook
+        Each notebook with its parameter defaults, sorted by file name (so by number).
+
+    Raises
+    ------
+    NotebookError
+        If `directory` is not a folder, two notebooks share a number, or a parameters cell is malformed.
+    """
     directory = Path(directory)
     if not directory.is_dir():
         raise NotebookError(f"no notebooks folder at {directory}")
@@ -104,7 +159,25 @@ def discover(directory: Path) -> list[Notebook]:
 
 
 def select(notebooks: list[Notebook], names: list[str]) -> list[Notebook]:
-    """The notebooks named by number ('06') or slug ('06_b747_tail_loss'); all when `names` is empty."""
+    """The notebooks named by number ('06') or slug ('06_b747_tail_loss'); all when `names` is empty.
+
+    Parameters
+    ----------
+    notebooks : list of Notebook
+        The discovered notebooks.
+    names : list of str
+        Numbers or slugs as given on the command line.
+
+    Returns
+    -------
+    list of Notebook
+        The chosen notebooks in the order named, each once.
+
+    Raises
+    ------
+    NotebookError
+        If a name matches no notebook (the message lists the known slugs).
+    """
     if not names:
         return list(notebooks)
     chosen = []
@@ -119,7 +192,18 @@ def select(notebooks: list[Notebook], names: list[str]) -> list[Notebook]:
 
 
 def parse_override(text: str):
-    """A command-line parameter value: a Python literal when it is one, else the text itself."""
+    """A command-line parameter value: a Python literal when it is one, else the text itself.
+
+    Parameters
+    ----------
+    text : str
+        The value as typed after ``-p NAME``.
+
+    Returns
+    -------
+    object
+        The literal's value (int, float, str, list, ...) or `text` unchanged.
+    """
     try:
         return ast.literal_eval(text)
     except (ValueError, SyntaxError):
@@ -145,6 +229,24 @@ def bind_overrides(notebooks: list[Notebook], overrides: list[tuple[str, str]]) 
 
     A name applies to every selected notebook that has it; a name that none of them has, or a value whose type
     differs from the default's (an int where a float is expected is fine), is a :class:`NotebookError`.
+
+    Parameters
+    ----------
+    notebooks : list of Notebook
+        The selected notebooks.
+    overrides : list of tuple of str
+        ``(name, value text)`` pairs from the command line.
+
+    Returns
+    -------
+    dict of str to dict
+        Notebook slug -> {parameter name: parsed value} (an empty dict for a notebook no override applies to; an int
+        given for a float default is converted to float).
+
+    Raises
+    ------
+    NotebookError
+        For a name in no selected notebook's parameters cell, or a value of another type than the default's.
     """
     bound: dict[str, dict] = {nb.slug: {} for nb in notebooks}
     for name, text in overrides:

@@ -45,13 +45,41 @@ RUNNER_TAG = "aselib-runner"
 
 
 def thread_environment(threads: int) -> dict[str, str]:
-    """BLAS/OpenMP/numba thread limits for one worker's kernel (results must not depend on them)."""
+    """BLAS/OpenMP/numba thread limits for one worker's kernel (results must not depend on them).
+
+    Parameters
+    ----------
+    threads : int
+        Threads each numerical library may use.
+
+    Returns
+    -------
+    dict of str to str
+        Environment variable (``OMP_NUM_THREADS``, ``OPENBLAS_NUM_THREADS``, ...) -> `threads` as text.
+    """
     return {name: str(threads) for name in THREAD_VARIABLES}
 
 
 @dataclass
 class RunResult:
-    """What a worker sends back for one notebook."""
+    """What a worker sends back for one notebook.
+
+    Attributes
+    ----------
+    status : str
+        ``"ran"`` or ``"failed"``.
+    seconds : float
+        Wall time of the run, s.
+    message : str
+        For a failure, what failed and in which cell; empty otherwise.
+    reads : dict
+        What the notebook read, as the kernel's read recorder reported it (``"files"`` and ``"folders"``, paths
+        relative to the repository).
+    cell_seconds : list of float
+        Execution time of each source cell, s (the runner's own cells counted with their neighbours).
+    archive : bytes or None
+        The outputs, zipped, when the worker does not share the target folder (a Dask worker); None otherwise.
+    """
 
     status: str                      # ran | failed
     seconds: float
@@ -73,7 +101,22 @@ def _meaningful_line(source: str) -> str:
 
 def describe_cell(number: int, source: str, traceback=None) -> str:
     """'cell 12 (its first meaningful line)' or, when IPython's traceback names the line of the cell where the
-    exception was raised ('Cell In[7], line 4'), 'cell 12, line 4 (that line)'."""
+    exception was raised ('Cell In[7], line 4'), 'cell 12, line 4 (that line)'.
+
+    Parameters
+    ----------
+    number : int
+        The cell's number in the notebook source (1-based).
+    source : str
+        The cell's source.
+    traceback : list of str or str, optional
+        IPython's traceback of the error raised in the cell (ANSI colours allowed).
+
+    Returns
+    -------
+    str
+        The description, the quoted line cut to 80 characters.
+    """
     if traceback:
         text = "\n".join(traceback) if isinstance(traceback, list) else str(traceback)
         found = re.findall(r"Cell In\[\d+\], line (\d+)", re.sub(r"\x1b\[[0-9;]*m", "", text))
@@ -84,7 +127,20 @@ def describe_cell(number: int, source: str, traceback=None) -> str:
 
 
 def inject_parameters(nb, parameters: dict):
-    """Insert a cell assigning the overrides right after the cell tagged `parameters` (as papermill does)."""
+    """Insert a cell assigning the overrides right after the cell tagged `parameters` (as papermill does).
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        The notebook, modified in place.
+    parameters : dict
+        Name -> value of the overrides (written with ``repr``).
+
+    Returns
+    -------
+    nbformat.NotebookNode
+        `nb` (unchanged when `parameters` is empty); the new cell is tagged ``injected-parameters`` and as the runner's.
+    """
     import nbformat
 
     if not parameters:
@@ -103,7 +159,40 @@ def execute_notebook(notebook_path: str, staging: str | None, executed: str, par
     """Run one notebook in a fresh kernel; its outputs go to `staging` (or are returned zipped when `staging` is
     None: a Dask worker that may not share the target folder). `progress(kind, **info)` is called when a cell
     starts; `should_stop()`, when given, is asked every second and True kills the kernel (a Dask task cannot be
-    killed from outside). Never touches the target folder."""
+    killed from outside). Never touches the target folder.
+
+    Parameters
+    ----------
+    notebook_path : str
+        The jupytext percent file.
+    staging : str or None
+        Output folder of this run (set as the kernel's output folder); None to zip the outputs into the result.
+    executed : str
+        Path of the executed ``.ipynb`` to write (the readers' edition renders it).
+    parameters : dict
+        Overrides injected after the ``parameters`` cell.
+    timeout : float
+        Per-cell timeout, s.
+    cwd : str
+        Working folder of the kernel.
+    repo_root : str
+        The repository root (put first on the kernel's ``PYTHONPATH``).
+    env : dict of str to str
+        Extra environment of the kernel (thread limits, output folder, sweep share).
+    progress : callable, optional
+        ``progress(kind, **info)``, called when a cell starts.
+    source : bytes, optional
+        The notebook's text as read by the runner (default: read `notebook_path`), so that the run and its
+        freshness record see the same bytes.
+    should_stop : callable, optional
+        Polled every second; True interrupts the run.
+
+    Returns
+    -------
+    RunResult
+        Status, time, failure message, what the notebook read, per-cell times and, without `staging`, the zipped
+        outputs.
+    """
     import jupytext
     import nbformat
     from nbclient import NotebookClient
@@ -214,6 +303,18 @@ def execute_notebook(notebook_path: str, staging: str | None, executed: str, par
 
 
 def zip_folder(folder: Path) -> bytes:
+    """Every file under `folder`, stored (uncompressed) in a zip archive with paths relative to it.
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+        The folder to pack.
+
+    Returns
+    -------
+    bytes
+        The archive.
+    """
     buffer = io.BytesIO()
     with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_STORED) as archive:
         for path in sorted(folder.rglob("*")):
@@ -223,6 +324,20 @@ def zip_folder(folder: Path) -> bytes:
 
 
 def unzip_into(data: bytes, folder: Path) -> None:
+    """Unpack an archive made by :func:`zip_folder` into `folder`, creating subfolders.
+
+    Parameters
+    ----------
+    data : bytes
+        The archive.
+    folder : pathlib.Path
+        Target folder.
+
+    Raises
+    ------
+    ValueError
+        If an entry would land outside `folder` (a ``..`` or absolute path).
+    """
     with zipfile.ZipFile(io.BytesIO(data)) as archive:
         for name in archive.namelist():
             target = folder / name

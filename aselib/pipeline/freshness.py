@@ -49,12 +49,34 @@ def _absolute(name: str, root: Path) -> Path:
 
 
 def file_digest(path: Path) -> str:
-    """SHA-256 of a file's bytes."""
+    """SHA-256 of a file's bytes.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file.
+
+    Returns
+    -------
+    str
+        The hexadecimal digest.
+    """
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def listing_digest(path: Path) -> str:
-    """SHA-256 of a folder's sorted entry names (what a glob over it can see)."""
+    """SHA-256 of a folder's sorted entry names (what a glob over it can see).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The folder.
+
+    Returns
+    -------
+    str
+        The hexadecimal digest of its entry names, one a line.
+    """
     names = sorted(entry.name for entry in os.scandir(path))
     return hashlib.sha256("\n".join(names).encode()).hexdigest()
 
@@ -64,6 +86,13 @@ class ReadRecorder:
 
     Installed once per kernel by :func:`install_recorder`; an audit hook cannot be removed, so the recorder lives
     as long as its process (a fresh kernel per notebook).
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        Only reads under this folder (the repository) are recorded, relative to it.
+    exclude : list of pathlib.Path, optional
+        Folders under `root` whose reads are ignored.
     """
 
     def __init__(self, root: Path, exclude: list[Path] = ()):
@@ -108,7 +137,13 @@ class ReadRecorder:
                 self.folders.add(relative)
 
     def modules(self) -> set[str]:
-        """The Python source files under the root of every module imported so far in this process."""
+        """The Python source files under the root of every module imported so far in this process.
+
+        Returns
+        -------
+        set of str
+            Their paths relative to the root (the runner's own modules left out).
+        """
         found = set()
         for module in list(sys.modules.values()):
             name = getattr(module, "__file__", None)
@@ -119,13 +154,25 @@ class ReadRecorder:
         return found
 
     def snapshot(self) -> dict[str, list[str]]:
-        """What was read so far: {'files': [...], 'folders': [...]} (paths relative to the root, sorted)."""
+        """What was read so far: {'files': [...], 'folders': [...]} (paths relative to the root, sorted).
+
+        Returns
+        -------
+        dict of str to list of str
+            ``"files"`` (files read, modules imported) and ``"folders"`` (folders listed), those that still exist.
+        """
         files = {f for f in self.files | self.modules() if os.path.isfile(self.root / f)}
         folders = {d for d in self.folders if os.path.isdir(self.root / d)}
         return {"files": sorted(files), "folders": sorted(folders)}
 
     def merge(self, snapshot: dict) -> None:
-        """Add what another process (a sweep worker) read."""
+        """Add what another process (a sweep worker) read.
+
+        Parameters
+        ----------
+        snapshot : dict
+            A :meth:`snapshot` of the other process.
+        """
         self.files.update(snapshot.get("files", ()))
         self.folders.update(snapshot.get("folders", ()))
 
@@ -146,7 +193,20 @@ RECORD_ENV = "ASELIB_RECORD_READS"
 
 
 def install_recorder(root: Path = REPO_ROOT, exclude: list[Path] = ()) -> ReadRecorder:
-    """Start recording this process's reads under `root` (once per process; later calls return the same)."""
+    """Start recording this process's reads under `root` (once per process; later calls return the same).
+
+    Parameters
+    ----------
+    root : pathlib.Path, optional
+        Folder whose reads are recorded. Default the repository root.
+    exclude : list of pathlib.Path, optional
+        Folders under `root` that are not recorded.
+
+    Returns
+    -------
+    ReadRecorder
+        The process's recorder (the existing one when already installed; then the arguments are ignored).
+    """
     global _RECORDER
     if _RECORDER is None:
         _RECORDER = ReadRecorder(root, exclude)
@@ -155,14 +215,32 @@ def install_recorder(root: Path = REPO_ROOT, exclude: list[Path] = ()) -> ReadRe
 
 
 def recorder() -> ReadRecorder | None:
-    """The recorder of this process, if the runner asked for one (kernels, sweep workers)."""
+    """The recorder of this process, if the runner asked for one (kernels, sweep workers).
+
+    Returns
+    -------
+    ReadRecorder or None
+        The recorder, installed on first call when the runner's ``ASELIB_RECORD_READS`` variable names a root; None
+        outside a recorded process.
+    """
     if _RECORDER is None and os.environ.get(RECORD_ENV):
         install_recorder(Path(os.environ[RECORD_ENV]))
     return _RECORDER
 
 
 def write_reads(path: str) -> None:
-    """Called by the runner in the kernel after the notebook's last cell: what it read, as JSON."""
+    """Called by the runner in the kernel after the notebook's last cell: what it read, as JSON.
+
+    Parameters
+    ----------
+    path : str
+        The JSON file to write (the recorder's :meth:`ReadRecorder.snapshot`).
+
+    Raises
+    ------
+    RuntimeError
+        If this process records no reads.
+    """
     rec = recorder()
     if rec is None:
         raise RuntimeError("no read recorder in this kernel")
@@ -172,7 +250,29 @@ def write_reads(path: str) -> None:
 # -- the manifest ------------------------------------------------------------------------------------------
 def build_manifest(notebook: str, source_path: Path, source_bytes: bytes, overrides: dict, reads: dict,
                    root: Path = REPO_ROOT) -> dict:
-    """The inputs.json of one run: every input with its digest (the notebook source as it was run)."""
+    """The inputs.json of one run: every input with its digest (the notebook source as it was run).
+
+    Parameters
+    ----------
+    notebook : str
+        The notebook's slug.
+    source_path : pathlib.Path
+        Its source file.
+    source_bytes : bytes
+        The source as it was run (its digest is recorded, not that of the file now).
+    overrides : dict
+        The parameter overrides of the run.
+    reads : dict
+        What the kernel read (:meth:`ReadRecorder.snapshot`).
+    root : pathlib.Path, optional
+        Repository root the paths are relative to. Default the repository.
+
+    Returns
+    -------
+    dict
+        The manifest: format, notebook, sorted overrides, ``inputs`` (path -> SHA-256: the source,
+        ``environment.lock``, every file read) and ``listed_folders`` (path -> digest of its listing).
+    """
     inputs = {_relative(Path(source_path), root): hashlib.sha256(source_bytes).hexdigest()}
     lock = root / LOCK_FILE
     if lock.is_file():
@@ -188,10 +288,31 @@ def build_manifest(notebook: str, source_path: Path, source_bytes: bytes, overri
 
 
 def write_manifest(folder: Path, manifest: dict) -> None:
+    """Write a run's manifest as ``inputs.json`` in its output folder (sorted keys, one-space indent).
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+        The notebook's output folder.
+    manifest : dict
+        As :func:`build_manifest` returns it.
+    """
     (Path(folder) / MANIFEST).write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n", encoding="utf-8")
 
 
 def read_manifest(folder: Path) -> dict | None:
+    """The manifest (``inputs.json``) of an output folder, if it has one in the current format.
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+        The notebook's output folder.
+
+    Returns
+    -------
+    dict or None
+        The manifest; None when the file is missing, unreadable or of another format.
+    """
     try:
         manifest = json.loads((Path(folder) / MANIFEST).read_text(encoding="utf-8"))
     except (OSError, ValueError):
@@ -200,7 +321,13 @@ def read_manifest(folder: Path) -> dict | None:
 
 
 class Digests:
-    """File and folder digests computed at most once per runner invocation (many notebooks share inputs)."""
+    """File and folder digests computed at most once per runner invocation (many notebooks share inputs).
+
+    Parameters
+    ----------
+    root : pathlib.Path, optional
+        Repository root the names are relative to. Default the repository.
+    """
 
     def __init__(self, root: Path = REPO_ROOT):
         self.root = root
@@ -208,12 +335,36 @@ class Digests:
         self._folders: dict[str, str | None] = {}
 
     def file(self, name: str) -> str | None:
+        """SHA-256 of a file named relative to the root, computed once.
+
+        Parameters
+        ----------
+        name : str
+            Path relative to the root.
+
+        Returns
+        -------
+        str or None
+            The digest; None when the file does not exist.
+        """
         if name not in self._files:
             path = _absolute(name, self.root)
             self._files[name] = file_digest(path) if path.is_file() else None
         return self._files[name]
 
     def folder(self, name: str) -> str | None:
+        """Digest of a folder's listing (:func:`listing_digest`), computed once.
+
+        Parameters
+        ----------
+        name : str
+            Path relative to the root.
+
+        Returns
+        -------
+        str or None
+            The digest; None when the folder does not exist.
+        """
         if name not in self._folders:
             path = _absolute(name, self.root)
             self._folders[name] = listing_digest(path) if path.is_dir() else None
@@ -221,7 +372,25 @@ class Digests:
 
 
 def stale_reason(folder: Path, source_path: Path, overrides: dict, digests: Digests) -> str | None:
-    """Why the outputs in `folder` are not current (None when they are): the first input that differs."""
+    """Why the outputs in `folder` are not current (None when they are): the first input that differs.
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+        The notebook's output folder.
+    source_path : pathlib.Path
+        The notebook source that would be run.
+    overrides : dict
+        The parameter overrides of this run.
+    digests : Digests
+        Digests of the current inputs (shared between notebooks).
+
+    Returns
+    -------
+    str or None
+        A short reason (no outputs, no or another-format manifest, other overrides, another source, a changed or
+        removed input, a changed folder listing); None when every recorded input is unchanged.
+    """
     if not (Path(folder) / "results.json").is_file():
         return "no outputs"
     manifest = read_manifest(folder)

@@ -42,7 +42,20 @@ _FIXED_ZIP_TIME = (1980, 1, 1, 0, 0, 0)
 
 
 def format_number(value, digits: int = 6) -> str:
-    """A number as text with `digits` significant digits; the same text on every run and machine."""
+    """A number as text with `digits` significant digits; the same text on every run and machine.
+
+    Parameters
+    ----------
+    value : float, int, bool or object
+        The value; None gives an empty cell, a bool ``True``/``False``, an int its digits, any other object ``str``.
+    digits : int, optional
+        Significant digits of a float. Default 6.
+
+    Returns
+    -------
+    str
+        The text (``"nan"`` for NaN, ``"0"`` for zero).
+    """
     if value is None:
         return ""
     if isinstance(value, (bool, np.bool_)):
@@ -66,7 +79,15 @@ def _check_name(name: str, what: str) -> str:
 
 
 def write_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    """Write arrays to an uncompressed `.npz` whose bytes depend only on the arrays (fixed zip time stamps)."""
+    """Write arrays to an uncompressed `.npz` whose bytes depend only on the arrays (fixed zip time stamps).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The ``.npz`` file to write.
+    arrays : dict of str to numpy.ndarray
+        Name -> array, stored in sorted name order without pickling.
+    """
     with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_STORED) as archive:
         for key in sorted(arrays):
             buffer = io.BytesIO()
@@ -78,7 +99,21 @@ def write_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
 
 @dataclass
 class Table:
-    """A saved table; shows itself as Markdown in JupyterLab."""
+    """A saved table; shows itself as Markdown in JupyterLab.
+
+    Attributes
+    ----------
+    name : str
+        File stem of its ``.csv`` and ``.md``.
+    columns : list of str
+        Column headings.
+    rows : list of list of str
+        The cells, already formatted as text.
+    caption : str
+        Caption shown above the Markdown table (empty for none).
+    shown : bool
+        Whether it has been displayed in the notebook already (so that it is shown once).
+    """
 
     name: str
     columns: list[str]
@@ -87,6 +122,13 @@ class Table:
     shown: bool = field(default=False, repr=False, compare=False)
 
     def to_markdown(self) -> str:
+        """The table as Markdown, caption in bold above it (``|`` escaped, newlines flattened in the cells).
+
+        Returns
+        -------
+        str
+            The Markdown text, ending with a newline.
+        """
         def cell(text: str) -> str:
             return text.replace("|", "\\|").replace("\n", " ")
 
@@ -97,6 +139,13 @@ class Table:
         return "\n".join(lines) + "\n"
 
     def to_csv(self) -> str:
+        """The table as CSV, headings first (Unix line ends).
+
+        Returns
+        -------
+        str
+            The CSV text.
+        """
         buffer = io.StringIO()
         writer = csv.writer(buffer, lineterminator="\n")
         writer.writerow(self.columns)
@@ -120,7 +169,41 @@ class Table:
 @dataclass
 class Result:
     """One recorded row: a number (with the source's value when the source prints one), a claim's evaluation, or
-    a requirement checked against our design."""
+    a requirement checked against our design.
+
+    Attributes
+    ----------
+    id : str
+        Dotted id (a data/paper id when the source has the number).
+    value : float or None
+        Our value in `unit` (None for a claim and a not-reproducible result).
+    unit : str
+        Unit (``"-"`` when dimensionless).
+    status : str or None
+        Status word (CONTRIBUTING.md); None for a number the source does not print.
+    note : str
+        Why the status, how the value was obtained.
+    source : aselib.pipeline.provenance.SourceValue or None
+        The ledger entry it is compared with.
+    tolerance : aselib.pipeline.provenance.Tolerance or None
+        The tolerance applied (the notebook's, or the entry's).
+    knob : str or None
+        The calibrated knob(s) this row depends on, ``"; "``-separated.
+    sweep : tuple of float or None
+        A bracketed row's lowest and highest value over the sweep of `unknown`.
+    unknown : str or None
+        The swept unknown input of a bracketed row.
+    from_input : str or None
+        The input that makes the match (a coincident row).
+    holds : bool or None
+        A claim: whether its form holds on our values.
+    evidence : str or None
+        A claim: the evaluation in words.
+    values : dict or None
+        A claim: the numbers it was evaluated on.
+    rel_error : float or None
+        |value - source value| / |source value|, None without both or for a zero source value (property).
+    """
 
     id: str
     value: float | None
@@ -144,6 +227,14 @@ class Result:
         return relative_error(self.value, self.source.value)
 
     def as_dict(self) -> dict:
+        """The row as saved in results.json: value, unit, status, note, the source's value, locator and kind, the
+        relative error, the tolerance, and the optional fields that are set.
+
+        Returns
+        -------
+        dict
+            The record (JSON-serialisable).
+        """
         record = {"value": self.value, "unit": self.unit, "status": self.status, "note": self.note}
         if self.source is not None:
             record.update(source_value=self.source.value, where=self.source.where, seed=self.source.seed,
@@ -168,6 +259,23 @@ class NotebookOutputs:
     >>> out.table("modes", columns=[...], rows=[...])
     >>> out.result("b747.critical_mu.qs", 0.21, "-", status="bracketed", note="x0/rho sweep spans it")
     >>> out.finish()                                         # results.json and the comparison table
+
+    Attributes
+    ----------
+    notebook : str
+        The notebook's slug ``NN_slug``.
+    paper_dir : pathlib.Path
+        The ledger folder (default data/paper).
+    directory : pathlib.Path
+        Where the outputs go: the runner's staging folder, else ``build/interactive/NN_slug`` (never figures/ by
+        hand).
+    results : dict of str to Result
+        The rows recorded so far, by id.
+
+    Raises
+    ------
+    ValueError
+        If `notebook` is not a slug ``NN_name``.
     """
 
     notebook: str
@@ -193,7 +301,20 @@ class NotebookOutputs:
     def cross_machine_tolerance(self, rtol: float, reason: str) -> None:
         """Declare that this notebook's outputs agree between machine types only to `rtol` (relative, for numbers;
         rtol times each array's scale for arrays), with the measured reason. Saved in results.json; the portable
-        comparison (aselib.pipeline.compare) then uses it instead of its defaults when it is looser."""
+        comparison (aselib.pipeline.compare) then uses it instead of its defaults when it is looser.
+
+        Parameters
+        ----------
+        rtol : float
+            Relative tolerance, in (0, 1).
+        reason : str
+            The measurement that justifies it.
+
+        Raises
+        ------
+        ValueError
+            For an `rtol` that is not a float in (0, 1), or an empty reason.
+        """
         if not (isinstance(rtol, float) and 0 < rtol < 1):
             raise ValueError(f"rtol must be a float in (0, 1), got {rtol!r}")
         if not reason or not isinstance(reason, str):
@@ -206,7 +327,20 @@ class NotebookOutputs:
         differ by round-off part. The portable comparison (aselib.pipeline.compare) then checks only their structure
         (array names, shapes and finiteness; table shape and text cells; a result's status; for a result, its row
         of the comparison table likewise); the strict comparison still checks every value. Saved in results.json;
-        each name must be an output of this notebook by `finish`."""
+        each name must be an output of this notebook by `finish`.
+
+        Parameters
+        ----------
+        names : str or iterable of str
+            Figure, table or result names.
+        reason : str
+            The measurement that shows the sensitivity.
+
+        Raises
+        ------
+        ValueError
+            For an empty reason or a name that is not a non-empty string.
+        """
         if not reason or not isinstance(reason, str):
             raise ValueError("a round-off-sensitive output needs its measured reason")
         names = [names] if isinstance(names, str) else list(names)
@@ -220,6 +354,27 @@ class NotebookOutputs:
         """Save `fig` as `name.png` and the arrays it plots as `name.npz`; both deterministic.
 
         Every figure must come with at least one array: the comparison tests compare arrays first.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure
+            The figure.
+        name : str
+            File stem: lowercase letters, digits and underscores.
+        **arrays : array_like
+            The plotted data, by name (numeric).
+
+        Returns
+        -------
+        pathlib.Path
+            The PNG written.
+
+        Raises
+        ------
+        ValueError
+            For no arrays (or an invalid name).
+        TypeError
+            For an array that is not numeric.
         """
         _check_name(name, "figure")
         if not arrays:
@@ -238,7 +393,31 @@ class NotebookOutputs:
         return png
 
     def table(self, name: str, columns, rows, caption: str = "", digits: int = 6) -> Table:
-        """Save a table as `name.csv` and `name.md`; numbers formatted to `digits` significant digits."""
+        """Save a table as `name.csv` and `name.md`; numbers formatted to `digits` significant digits.
+
+        Parameters
+        ----------
+        name : str
+            File stem: lowercase letters, digits and underscores.
+        columns : sequence
+            Column headings.
+        rows : iterable of sequence or dict
+            The rows: one cell per column, or a mapping column -> cell (missing ones empty).
+        caption : str, optional
+            Caption (the runner's overrides, if any, are appended to it).
+        digits : int, optional
+            Significant digits of float cells. Default 6.
+
+        Returns
+        -------
+        Table
+            The saved table (displayed once in a kernel).
+
+        Raises
+        ------
+        ValueError
+            For a row with unknown columns or the wrong number of cells (or an invalid name).
+        """
         _check_name(name, "table")
         columns = [str(c) for c in columns]
         text_rows = []
@@ -273,6 +452,23 @@ class NotebookOutputs:
         (shell patterns, e.g. ``"mdo.*.off"``) of every source row whose value depends on the fitted knob. Those rows
         cannot be ``reproduced``: within tolerance they default to ``calibrated`` with this knob named, and a claim
         evaluated on them is ``calibrated`` too. Saved in results.json.
+
+        Parameters
+        ----------
+        knob : str
+            Name of the fitted knob (no ``;``).
+        fitted_to : str
+            What it was fitted to.
+        affects : str or iterable of str, optional
+            Source ids or shell patterns of the rows that depend on it.
+        note : str, optional
+            How the fit is made.
+
+        Raises
+        ------
+        ValueError
+            For an empty knob name or one with ``;``, a knob declared twice, an empty `fitted_to`, or an `affects` entry
+            that is neither a data/paper id nor a pattern.
         """
         if not isinstance(knob, str) or not knob.strip() or ";" in knob:
             raise ValueError(f"a calibration names its knob (without ';'), got {knob!r}")
@@ -314,6 +510,41 @@ class NotebookOutputs:
         source input the status is ``used``, ``corrected`` or ``not-used``. Numbers the source does not print
         (model mass, a benchmark) have no status. Every rule is :func:`aselib.pipeline.provenance.rule_violations`;
         a row that breaks one is an error naming it.
+
+        Parameters
+        ----------
+        id : str
+            Dotted id (a data/paper id to compare with the source).
+        value : float or None
+            Our value, in the source's unit; None only for ``not-reproducible``.
+        unit : str
+            Unit (``"-"`` when dimensionless); must equal the source entry's.
+        status : str, optional
+            Status word; default computed as above.
+        note : str, optional
+            Why the status; required for every status but reproduced, used, calibrated.
+        tolerance : dict, optional
+            ``{"rel": r}`` or ``{"abs": a}`` replacing the entry's tolerance (not for an axis limit).
+        calibrated_by : str, optional
+            The declared knob this row depends on.
+        sweep : tuple of float, optional
+            A bracketed row's (lowest, highest) value over the sweep of `unknown`.
+        unknown : str, optional
+            The swept unknown input.
+        from_input : str, optional
+            The input that makes a coincident match.
+
+        Returns
+        -------
+        Result
+            The recorded row.
+
+        Raises
+        ------
+        ValueError
+            For an id recorded twice, an empty unit or one other than the source's, a non-finite value, a status given to
+            a number the source does not print, a claim or requirement id, a value outside tolerance without a status, or
+            a row that breaks a status rule.
         """
         if id in self.results:
             raise ValueError(f"result {id!r} recorded twice")
@@ -340,7 +571,23 @@ class NotebookOutputs:
         return record
 
     def source(self, id: str) -> SourceValue:
-        """The data/paper entry `id` of this notebook (to decide, e.g., whether a value is within its tolerance)."""
+        """The data/paper entry `id` of this notebook (to decide, e.g., whether a value is within its tolerance).
+
+        Parameters
+        ----------
+        id : str
+            The entry's id.
+
+        Returns
+        -------
+        aselib.pipeline.provenance.SourceValue
+            The entry.
+
+        Raises
+        ------
+        KeyError
+            If `id` is not an entry of this notebook's data/paper file.
+        """
         source = self._paper.get(id)
         if source is None or source.notebook != self.notebook:
             raise KeyError(f"{id!r} is not an entry of data/paper/{self.notebook}.yaml")
@@ -401,6 +648,35 @@ class NotebookOutputs:
         a calibrated knob); when it does not hold, say ``status="contradicted"`` with the reason. ``coincident``
         (holds, but under a different physical case) and ``not-reproducible`` (no evaluation possible: no values)
         need a note.
+
+        Parameters
+        ----------
+        id : str
+            The claim's id in this notebook's data/paper file.
+        values : dict or array_like, optional
+            Our numbers, as the form needs them (see above).
+        grid : array_like, optional
+            The grid of the named parameter (grid forms).
+        observed : bool, optional
+            The outcome of a ``holds`` claim's check.
+        status : str, optional
+            ``contradicted``, ``coincident`` or ``not-reproducible`` when said; default computed.
+        note : str, optional
+            Why the status.
+        calibrated_by : str, optional
+            A declared knob the evaluation depends on.
+
+        Returns
+        -------
+        Result
+            The recorded claim, with its evaluation.
+
+        Raises
+        ------
+        ValueError
+            For values given to a not-reproducible claim, a recorded result's value passed by hand or one not yet
+            recorded, a claim that does not hold without ``status="contradicted"``, or a row that breaks a status rule
+            (and as :meth:`aselib.pipeline.provenance.ClaimForm.evaluate` for malformed values).
         """
         source = self._own(id, "claim")
         form = source.form
@@ -446,7 +722,29 @@ class NotebookOutputs:
 
     def requirement(self, id: str, value, unit: str, *, note: str = "") -> Result:
         """Check our design against a requirement the source states (``kind: requirement``): ``met`` or ``not-met``,
-        computed from the bound; counted apart from the source's results (meeting it reproduces nothing)."""
+        computed from the bound; counted apart from the source's results (meeting it reproduces nothing).
+
+        Parameters
+        ----------
+        id : str
+            The requirement's id in this notebook's data/paper file.
+        value : float
+            Our design's value, in the source's unit.
+        unit : str
+            Unit; must equal the source entry's.
+        note : str, optional
+            Why, when not met (required then).
+
+        Returns
+        -------
+        Result
+            The recorded row, ``met`` or ``not-met``.
+
+        Raises
+        ------
+        ValueError
+            For another unit, a non-finite value, or a requirement not met without a note.
+        """
         source = self._own(id, "requirement")
         if unit != source.unit:
             raise ValueError(f"requirement {id!r}: unit {unit!r} differs from the source's {source.unit!r}")
@@ -463,7 +761,19 @@ class NotebookOutputs:
 
     def finish(self) -> Table:
         """Write `results.json`, the comparison table (source value, ours, error, tolerance, status) and, when the
-        section has claims, the claims table (what the source says, its checkable form, our evidence, status)."""
+        section has claims, the claims table (what the source says, its checkable form, our evidence, status).
+
+        Returns
+        -------
+        Table
+            The comparison table: every entry of this notebook's data/paper file with ours (``pending`` when not
+            recorded).
+
+        Raises
+        ------
+        ValueError
+            If a name declared round-off sensitive is not a figure, table or result of this notebook.
+        """
         rows, claim_rows = [], []
         mine = [sv for sv in self._paper.values() if sv.notebook == self.notebook]
         for sv in sorted(mine, key=lambda s: s.id):
@@ -503,7 +813,13 @@ class NotebookOutputs:
 
 
 def running_in_kernel() -> bool:
-    """Whether this runs in a Jupyter kernel (the runner's or JupyterLab's), where outputs can be displayed."""
+    """Whether this runs in a Jupyter kernel (the runner's or JupyterLab's), where outputs can be displayed.
+
+    Returns
+    -------
+    bool
+        True inside an IPython kernel; False in a plain interpreter or without IPython.
+    """
     try:
         from IPython import get_ipython
     except ImportError:
@@ -517,7 +833,18 @@ def show_saved_png(path: Path) -> bool:
 
     The executed notebook then holds the very bytes of the saved file, so its inline figure is the committed one
     and the file does not depend on how the kernel displays. With an interactive backend (JupyterLab's inline
-    one) the figure shows itself and nothing is added. Returns whether it displayed."""
+    one) the figure shows itself and nothing is added. Returns whether it displayed.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The saved PNG.
+
+    Returns
+    -------
+    bool
+        Whether the PNG was displayed.
+    """
     if not running_in_kernel():
         return False
     import matplotlib

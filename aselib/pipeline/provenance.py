@@ -89,7 +89,20 @@ class PaperFileError(ValueError):
 
 @dataclass(frozen=True)
 class Tolerance:
-    """Tolerance of a comparison: exactly one of a relative or an absolute bound."""
+    """Tolerance of a comparison: exactly one of a relative or an absolute bound.
+
+    Attributes
+    ----------
+    rel : float or None
+        Relative bound, |value - reference| <= rel |reference|; finite, >= 0.
+    abs : float or None
+        Absolute bound, |value - reference| <= abs, in the entry's unit; finite, >= 0.
+
+    Raises
+    ------
+    ValueError
+        If both or neither bound is given, or the bound is negative or not finite.
+    """
 
     rel: float | None = None
     abs: float | None = None
@@ -102,13 +115,33 @@ class Tolerance:
             raise ValueError(f"a tolerance bound must be a finite number >= 0, got {bound!r}")
 
     def admits(self, value: float, reference: float) -> bool:
-        """True when `value` matches `reference` within this tolerance."""
+        """True when `value` matches `reference` within this tolerance.
+
+        Parameters
+        ----------
+        value : float
+            Our value.
+        reference : float
+            The source's value.
+
+        Returns
+        -------
+        bool
+            Whether the difference is within the bound.
+        """
         error = abs(value - reference)
         if self.rel is not None:
             return error <= self.rel * abs(reference)
         return error <= self.abs
 
     def as_dict(self) -> dict:
+        """The tolerance as written in data/paper and results.json.
+
+        Returns
+        -------
+        dict
+            ``{"rel": r}`` or ``{"abs": a}``.
+        """
         return {"rel": self.rel} if self.rel is not None else {"abs": self.abs}
 
     def __str__(self) -> str:
@@ -122,7 +155,15 @@ _GRID_RTOL = 1e-9
 
 @dataclass(frozen=True)
 class Evaluation:
-    """What a claim's form gives on our values: whether it holds, and the evidence in words."""
+    """What a claim's form gives on our values: whether it holds, and the evidence in words.
+
+    Attributes
+    ----------
+    holds : bool
+        Whether the claim holds on our values.
+    evidence : str
+        The values or the check that decided it, in words (shown in the report).
+    """
 
     holds: bool
     evidence: str
@@ -142,6 +183,19 @@ class ClaimForm:
 
     Names are words (values passed by the notebook) or dotted ids of results recorded by the same notebook (their
     recorded values are used, and a calibrated one makes the claim calibrated).
+
+    Attributes
+    ----------
+    kind : str
+        One of ``FORMS``.
+    names : tuple of str
+        The compared names, for ``ordering``, ``less_than`` and ``greater_than``.
+    over : tuple of float or None
+        The interval [lo, hi] a grid must cover, for the grid forms.
+    at : tuple of float
+        The points a grid must contain, for ``stable``/``unstable`` given ``at``.
+    unit : str
+        Unit of the grid parameter.
     """
 
     kind: str
@@ -151,6 +205,13 @@ class ClaimForm:
     unit: str = ""
 
     def describe(self) -> str:
+        """The form in words, as the report shows it (``a > b > c``, ``stable over [0, 10] m/s``, ``holds``).
+
+        Returns
+        -------
+        str
+            The description.
+        """
         if self.kind == "ordering":
             return " > ".join(self.names)
         if self.kind == "less_than":
@@ -165,7 +226,29 @@ class ClaimForm:
 
     # evaluation ----------------------------------------------------------------------------------------------
     def evaluate(self, values=None, grid=None, observed=None) -> Evaluation:
-        """Evaluate the form on our values; raises ValueError naming what is missing or malformed."""
+        """Evaluate the form on our values; raises ValueError naming what is missing or malformed.
+
+        Parameters
+        ----------
+        values : dict or array_like, optional
+            For a comparison, ``{name: number}`` naming exactly the form's names; for a grid form, the measure at each
+            grid point (growth rate, or the monotone quantity).
+        grid : array_like, optional
+            The grid of the named parameter, in the form's unit (grid forms only).
+        observed : bool, optional
+            The outcome of the named check (``holds`` only).
+
+        Returns
+        -------
+        Evaluation
+            Whether the claim holds, and the evidence.
+
+        Raises
+        ------
+        ValueError
+            If the arguments do not fit the form (missing or extra names, a grid that does not cover the interval or the
+            points, non-finite values, `observed` given to another form or missing for ``holds``).
+        """
         if self.kind == "holds":
             if not isinstance(observed, (bool, np.bool_)):
                 raise ValueError(f"a 'holds' claim needs observed=True or False, got {observed!r}")
@@ -246,7 +329,24 @@ def _finite(value, name) -> float:
 
 
 def parse_form(raw) -> ClaimForm:
-    """A :class:`ClaimForm` from its data/paper mapping; raises ValueError naming the problem."""
+    """A :class:`ClaimForm` from its data/paper mapping; raises ValueError naming the problem.
+
+    Parameters
+    ----------
+    raw : dict
+        The entry's ``form`` mapping, with one key of ``FORMS``.
+
+    Returns
+    -------
+    ClaimForm
+        The parsed form.
+
+    Raises
+    ------
+    ValueError
+        For another key, a wrong number of names, names that are not distinct words or ids, or a grid form without
+        a unit and a valid ``over`` (lo < hi) or ``at`` list.
+    """
     if not isinstance(raw, dict) or len(raw) != 1:
         raise ValueError(f"form must be a mapping with one of {', '.join(FORMS)}, got {raw!r}")
     (kind, arg), = raw.items()
@@ -290,7 +390,37 @@ def _is_number(x) -> bool:
 # -- entries ----------------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class SourceValue:
-    """One entry of a source: a number it prints (result, input), a claim it makes, or a requirement it states."""
+    """One entry of a source: a number it prints (result, input), a claim it makes, or a requirement it states.
+
+    Attributes
+    ----------
+    id : str
+        Dotted id, unique across data/paper (``section.quantity``).
+    value : float or None
+        The source's number in `unit`; None for a claim.
+    unit : str
+        Unit of `value` (``"-"`` when dimensionless).
+    seed : str
+        Key of the source document in ``SOURCES`` (``"talk"`` or ``"thesis"``).
+    where : str
+        Locator in that source (slide, page, equation, table, figure).
+    kind : str
+        ``"result"``, ``"input"``, ``"claim"`` or ``"requirement"``.
+    tolerance : Tolerance or None
+        How close ours must be to count as reproduced (None for a claim).
+    note : str
+        What the number is and how it was read off the source.
+    notebook : str
+        The notebook that records it (the file's stem).
+    bound : str or None
+        ``"upper"`` or ``"lower"`` when the source gives a bound, not a value.
+    says : str
+        A claim's statement, as the source makes it.
+    form : ClaimForm or None
+        A claim's checkable form.
+    axis : bool
+        Whether the entry is an axis limit read off a figure (property).
+    """
 
     id: str
     value: float | None
@@ -311,7 +441,25 @@ class SourceValue:
         return self.id.rsplit(".", 1)[-1] in AXIS_BOUNDS
 
     def admits(self, value: float, tolerance: Tolerance | None = None) -> bool:
-        """True when `value` reproduces this number: within tolerance, or on the right side of a bound."""
+        """True when `value` reproduces this number: within tolerance, or on the right side of a bound.
+
+        Parameters
+        ----------
+        value : float
+            Our value, in the entry's unit.
+        tolerance : Tolerance, optional
+            Replaces the entry's tolerance (a notebook's declared one).
+
+        Returns
+        -------
+        bool
+            Whether `value` reproduces the number.
+
+        Raises
+        ------
+        ValueError
+            For an entry without a number (a claim).
+        """
         if self.value is None:
             raise ValueError(f"{self.id}: a claim has no number to compare with")
         tol = tolerance or self.tolerance
@@ -327,7 +475,20 @@ class SourceValue:
 
 
 def relative_error(value: float, reference: float) -> float | None:
-    """|value - reference| / |reference|, or None when the reference is zero."""
+    """|value - reference| / |reference|, or None when the reference is zero.
+
+    Parameters
+    ----------
+    value : float
+        Our value.
+    reference : float
+        The source's value.
+
+    Returns
+    -------
+    float or None
+        The relative error; None for a zero reference.
+    """
     if reference == 0:
         return None
     return abs(value - reference) / abs(reference)
@@ -407,7 +568,17 @@ def _parse_entry(raw, index: int, path: Path, notebook: str) -> SourceValue:
 
 @dataclass(frozen=True)
 class PaperFile:
-    """One validated `data/paper/NN_slug.yaml`: its entries and the section's verdict in plain words."""
+    """One validated `data/paper/NN_slug.yaml`: its entries and the section's verdict in plain words.
+
+    Attributes
+    ----------
+    notebook : str
+        The notebook slug the file belongs to (its stem).
+    entries : list of SourceValue
+        Its entries, validated.
+    verdict : str
+        One line summing up how the section reproduces (empty when none is written).
+    """
 
     notebook: str
     entries: list[SourceValue] = field(default_factory=list)
@@ -415,7 +586,24 @@ class PaperFile:
 
 
 def read_paper_file(path: str | Path) -> PaperFile:
-    """Read and validate one `data/paper/NN_slug.yaml` file, with its verdict."""
+    """Read and validate one `data/paper/NN_slug.yaml` file, with its verdict.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The YAML file.
+
+    Returns
+    -------
+    PaperFile
+        Its entries and verdict.
+
+    Raises
+    ------
+    PaperFileError
+        If the file is missing or not valid YAML, its top-level keys, notebook name, verdict or entries are
+        malformed, its ``sources`` differ from ``SOURCES`` or omit a cited source, or an entry is invalid.
+    """
     path = Path(path)
     if not path.is_file():
         raise PaperFileError(f"{path}: no such source-number file")
@@ -453,12 +641,39 @@ def read_paper_file(path: str | Path) -> PaperFile:
 
 
 def load_paper_file(path: str | Path) -> list[SourceValue]:
-    """Read and validate one `data/paper/NN_slug.yaml` file: its entries."""
+    """Read and validate one `data/paper/NN_slug.yaml` file: its entries.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The YAML file.
+
+    Returns
+    -------
+    list of SourceValue
+        Its validated entries (errors as :func:`read_paper_file`).
+    """
     return read_paper_file(path).entries
 
 
 def load_all_paper_values(paper_dir: str | Path) -> dict[str, SourceValue]:
-    """All entries of every `NN_slug.yaml` in `paper_dir`, by id (ids are unique across files)."""
+    """All entries of every `NN_slug.yaml` in `paper_dir`, by id (ids are unique across files).
+
+    Parameters
+    ----------
+    paper_dir : str or pathlib.Path
+        The folder data/paper.
+
+    Returns
+    -------
+    dict of str to SourceValue
+        Every entry by id.
+
+    Raises
+    ------
+    PaperFileError
+        If an id appears in two files (or a file is invalid).
+    """
     values: dict[str, SourceValue] = {}
     for path in sorted(Path(paper_dir).glob("*.yaml")):
         for value in load_paper_file(path):
@@ -470,7 +685,18 @@ def load_all_paper_values(paper_dir: str | Path) -> dict[str, SourceValue]:
 
 
 def load_verdicts(paper_dir: str | Path) -> dict[str, str]:
-    """Each section's verdict (empty when none is written), by notebook."""
+    """Each section's verdict (empty when none is written), by notebook.
+
+    Parameters
+    ----------
+    paper_dir : str or pathlib.Path
+        The folder data/paper.
+
+    Returns
+    -------
+    dict of str to str
+        Notebook slug -> its verdict line.
+    """
     return {path.stem: read_paper_file(path).verdict for path in sorted(Path(paper_dir).glob("*.yaml"))}
 
 
@@ -482,6 +708,20 @@ def rule_violations(sv: SourceValue, record: dict, calibrations: dict | None = N
     unknown, from_input, holds); `calibrations` are the notebook's declared knobs, ``{knob: {"fitted_to": ...,
     "affects": [id patterns]}}``. The one implementation of the rules: the notebook's outputs apply it when a row
     is recorded, the report to every committed row.
+
+    Parameters
+    ----------
+    sv : SourceValue
+        The ledger entry the row records.
+    record : dict
+        The recorded row.
+    calibrations : dict, optional
+        The notebook's declared calibrations; none by default.
+
+    Returns
+    -------
+    list of str
+        One sentence per broken rule.
     """
     status = record.get("status")
     allowed = STATUSES[sv.kind]

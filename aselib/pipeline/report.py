@@ -41,7 +41,25 @@ class ReportError(ValueError):
 
 
 def load_results(figures_dir: Path) -> tuple[dict[str, dict], dict[str, dict]]:
-    """All recorded rows of every notebook folder in `figures_dir`, by id; and each notebook's calibrations."""
+    """All recorded rows of every notebook folder in `figures_dir`, by id; and each notebook's calibrations.
+
+    Parameters
+    ----------
+    figures_dir : pathlib.Path
+        Folder holding one output folder per notebook, each with its ``results.json``.
+
+    Returns
+    -------
+    results : dict of str to dict
+        Every recorded row by its id, each with the ``notebook`` that recorded it added.
+    calibrations : dict of str to dict
+        Each notebook's declared calibrations (knob -> record), by notebook slug.
+
+    Raises
+    ------
+    ReportError
+        If a ``results.json`` is not valid JSON or lacks its ``results`` mapping.
+    """
     results: dict[str, dict] = {}
     calibrations: dict[str, dict] = {}
     for path in sorted(Path(figures_dir).glob("*/results.json")):
@@ -62,14 +80,44 @@ def _cell(text: str) -> str:
 
 
 def group_of(sv) -> str:
-    """The summary group of an entry: results (axis limits apart), claims, requirements or inputs."""
+    """The summary group of an entry: results (axis limits apart), claims, requirements or inputs.
+
+    Parameters
+    ----------
+    sv : aselib.pipeline.provenance.SourceValue
+        An entry of the ledger.
+
+    Returns
+    -------
+    str
+        ``"results"``, ``"axis limits"``, ``"claims"``, ``"requirements"`` or ``"inputs"``.
+    """
     if sv.kind == "result":
         return "axis limits" if sv.axis else "results"
     return {"claim": "claims", "requirement": "requirements", "input": "inputs"}[sv.kind]
 
 
 def build_report(figures_dir: Path, paper_dir: Path) -> str:
-    """The text of REPRODUCTION.md."""
+    """The text of REPRODUCTION.md.
+
+    Parameters
+    ----------
+    figures_dir : pathlib.Path
+        Folder of the notebooks' output folders (their ``results.json``).
+    paper_dir : pathlib.Path
+        Folder of the ledger, ``data/paper/*.yaml``.
+
+    Returns
+    -------
+    str
+        The Markdown report: every source number beside ours with its status, per section, and the status counts.
+
+    Raises
+    ------
+    ReportError
+        When a recorded row breaks the status rules (:func:`aselib.pipeline.provenance.rule_violations`), was recorded
+        by another notebook than the one its ledger entry names, or carries a status not valid for its kind.
+    """
     paper = load_all_paper_values(paper_dir)
     verdicts = load_verdicts(paper_dir)
     results, calibrations = load_results(figures_dir)
@@ -179,7 +227,22 @@ def _count_sentence(counts, notebook) -> str:
 
 
 def write_report(figures_dir: Path, paper_dir: Path, target: Path) -> Path:
-    """Write the report atomically (a temporary file renamed over the old one)."""
+    """Write the report atomically (a temporary file renamed over the old one).
+
+    Parameters
+    ----------
+    figures_dir : pathlib.Path
+        Folder of the notebooks' output folders.
+    paper_dir : pathlib.Path
+        Folder of the ledger, ``data/paper/*.yaml``.
+    target : pathlib.Path
+        The file to write (``REPRODUCTION.md``).
+
+    Returns
+    -------
+    pathlib.Path
+        `target`.
+    """
     text = build_report(figures_dir, paper_dir)
     temporary = target.with_name(target.name + ".tmp")
     temporary.write_text(text, encoding="utf-8")
@@ -188,6 +251,13 @@ def write_report(figures_dir: Path, paper_dir: Path, target: Path) -> Path:
 
 
 def main() -> int:
+    """Command line: rewrite REPRODUCTION.md from the committed figures/ and data/paper/.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     target = write_report(REPO_ROOT / "figures", REPO_ROOT / "data" / "paper", REPO_ROOT / "REPRODUCTION.md")
     print(f"wrote {target}")
     return 0

@@ -40,7 +40,21 @@ CACHE_DIR = REPO_ROOT / "build" / "cache"
 
 @dataclass
 class Outcome:
-    """What happened to one notebook."""
+    """What happened to one notebook.
+
+    Attributes
+    ----------
+    slug : str
+        The notebook's slug.
+    status : str
+        ``"ran"``, ``"cached"`` (outputs current, not run), ``"failed"`` or ``"interrupted"``.
+    seconds : float
+        Execution time, s (0 when not run).
+    message : str
+        For a failure, what failed and where.
+    folder : str
+        The output folder's name (the slug, plus the overrides).
+    """
 
     slug: str
     status: str  # ran | cached | failed | interrupted
@@ -50,13 +64,45 @@ class Outcome:
 
 
 def run_record_path(executed_dir: Path, folder: str) -> Path:
-    """Where the record of a run's end sits, beside its executed notebook `<folder>.ipynb`."""
+    """Where the record of a run's end sits, beside its executed notebook `<folder>.ipynb`.
+
+    Parameters
+    ----------
+    executed_dir : pathlib.Path
+        Folder of the executed notebooks (build/executed).
+    folder : str
+        The run's output folder name.
+
+    Returns
+    -------
+    pathlib.Path
+        ``<executed_dir>/<folder>.run.json``.
+    """
     return Path(executed_dir) / f"{folder}.run.json"
 
 
 def write_run_record(executed_dir: Path, folder: str, *, status: str, output_dir: Path, message: str = "") -> Path:
     """Record how the executed notebook `<folder>.ipynb` ended: its status, the output folder and the time (the
-    readers' edition, aselib.pipeline.book, marks a page failed or stale from it and that folder's inputs.json)."""
+    readers' edition, aselib.pipeline.book, marks a page failed or stale from it and that folder's inputs.json).
+
+    Parameters
+    ----------
+    executed_dir : pathlib.Path
+        Folder of the executed notebooks (created if needed).
+    folder : str
+        The run's output folder name.
+    status : str
+        The run's :class:`Outcome` status.
+    output_dir : pathlib.Path
+        Where its outputs were published.
+    message : str, optional
+        The failure message, if any.
+
+    Returns
+    -------
+    pathlib.Path
+        The record written.
+    """
     record = {"status": status, "output_dir": str(output_dir), "message": message,
               "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
     path = run_record_path(executed_dir, folder)
@@ -67,7 +113,20 @@ def write_run_record(executed_dir: Path, folder: str, *, status: str, output_dir
 
 def override_folder(slug: str, overrides: dict) -> str:
     """The folder of a run: the slug, plus its overrides (`06_b747--r=10.0,mu=0.2`) so that two studies never
-    overwrite each other. Long or unusual values are replaced by a digest (the manifest holds them exactly)."""
+    overwrite each other. Long or unusual values are replaced by a digest (the manifest holds them exactly).
+
+    Parameters
+    ----------
+    slug : str
+        The notebook's slug.
+    overrides : dict
+        Its parameter overrides (empty for a default run).
+
+    Returns
+    -------
+    str
+        The folder name: `slug` alone without overrides.
+    """
     if not overrides:
         return slug
     tag = ",".join(f"{name}={value!r}" if isinstance(value, str) else f"{name}={value}"
@@ -80,25 +139,60 @@ def override_folder(slug: str, overrides: dict) -> str:
 
 class Timings:
     """Per-notebook timings of the last good run into one output folder on this machine (build/cache/, not
-    committed): the order of the run (longest first) and the expected remaining time in progress lines."""
+    committed): the order of the run (longest first) and the expected remaining time in progress lines.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The output folder the timings belong to (its resolved path names the cache folder).
+    """
 
     def __init__(self, root: Path):
         self.folder = CACHE_DIR / hashlib.sha256(str(Path(root).resolve()).encode()).hexdigest()[:16]
 
     def get(self, slug: str) -> dict:
+        """The recorded timings of a notebook's last good run.
+
+        Parameters
+        ----------
+        slug : str
+            The run's folder name.
+
+        Returns
+        -------
+        dict
+            ``{"seconds": total, "cells": [per-cell seconds]}``; empty when none is recorded or it is unreadable.
+        """
         try:
             return json.loads((self.folder / f"{slug}.json").read_text())
         except (OSError, ValueError):
             return {}
 
     def put(self, slug: str, seconds: float, cells: list[float]) -> None:
+        """Record a good run's timings (rounded to 0.01 s).
+
+        Parameters
+        ----------
+        slug : str
+            The run's folder name.
+        seconds : float
+            Total time, s.
+        cells : list of float
+            Per-cell times, s.
+        """
         self.folder.mkdir(parents=True, exist_ok=True)
         (self.folder / f"{slug}.json").write_text(json.dumps({"seconds": round(seconds, 2),
                                                               "cells": [round(c, 2) for c in cells]}) + "\n")
 
 
 class OutputRoot:
-    """A folder of notebook outputs (figures/ by default) with its staging area, trash and run lock."""
+    """A folder of notebook outputs (figures/ by default) with its staging area, trash and run lock.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The output folder (its ``.staging``, ``.trash`` and ``.lock`` sit inside it).
+    """
 
     def __init__(self, path: Path):
         self.path = Path(path)
@@ -107,7 +201,13 @@ class OutputRoot:
         self._lock_file = None
 
     def lock(self) -> None:
-        """One runner at a time per output folder; then anything left in staging or trash is debris."""
+        """One runner at a time per output folder; then anything left in staging or trash is debris.
+
+        Raises
+        ------
+        NotebookError
+            If another runner holds the lock.
+        """
         self.path.mkdir(parents=True, exist_ok=True)
         self._lock_file = open(self.path / ".lock", "w")
         try:
@@ -130,12 +230,32 @@ class OutputRoot:
             shutil.rmtree(self.staging_dir)
 
     def new_staging(self, name: str) -> Path:
+        """A fresh, uniquely named staging folder for one run of `name`.
+
+        Parameters
+        ----------
+        name : str
+            The run's folder name.
+
+        Returns
+        -------
+        pathlib.Path
+            The new, empty folder under ``.staging``.
+        """
         path = self.staging_dir / f"{name}.{uuid.uuid4().hex[:8]}"
         path.mkdir(parents=True)
         return path
 
     def publish(self, name: str, staging: Path) -> None:
-        """Replace `<root>/<name>` by the staging folder: two renames on one file system."""
+        """Replace `<root>/<name>` by the staging folder: two renames on one file system.
+
+        Parameters
+        ----------
+        name : str
+            The run's folder name under the root.
+        staging : pathlib.Path
+            The finished staging folder (moved, so it no longer exists afterwards).
+        """
         target = self.path / name
         if target.exists():
             self.trash_dir.mkdir(exist_ok=True)
@@ -147,6 +267,7 @@ class OutputRoot:
             staging.rename(target)
 
     def close(self) -> None:
+        """Remove the staging area and an empty trash, and release the lock."""
         if self.staging_dir.is_dir():
             shutil.rmtree(self.staging_dir, ignore_errors=True)
         if self.trash_dir.is_dir() and not any(self.trash_dir.iterdir()):
@@ -172,6 +293,13 @@ class StopFlag:
         self._previous = {}
 
     def install(self) -> "StopFlag":
+        """Install the handlers of SIGINT and SIGTERM (remembering the previous ones for :meth:`restore`).
+
+        Returns
+        -------
+        StopFlag
+            This flag.
+        """
         for signum in (signal.SIGINT, signal.SIGTERM):
             self._previous[signum] = signal.signal(signum, self._handle)
         return self
@@ -182,10 +310,18 @@ class StopFlag:
         self.signal = signum
 
     def check(self) -> None:
+        """Raise if a stop signal arrived.
+
+        Raises
+        ------
+        Interrupted
+            Named after the signal received (``SIGINT`` or ``SIGTERM``).
+        """
         if self.signal is not None:
             raise Interrupted(signal.Signals(self.signal).name)
 
     def restore(self) -> None:
+        """Put back the signal handlers that :meth:`install` replaced."""
         for signum, handler in self._previous.items():
             signal.signal(signum, handler)
 
@@ -226,7 +362,13 @@ def _dask_task(slug: str, *args, stop_event: str, **kwargs):
 
 
 class LocalBackend:
-    """N spawned worker processes; the driver never runs a kernel client itself."""
+    """N spawned worker processes; the driver never runs a kernel client itself.
+
+    Parameters
+    ----------
+    workers : int
+        Number of worker processes (spawned; each runs one notebook kernel at a time).
+    """
 
     def __init__(self, workers: int):
         import concurrent.futures as cf
@@ -239,9 +381,30 @@ class LocalBackend:
         self.shares_folder = True
 
     def submit(self, slug, *args, **kwargs):
+        """Run one notebook in a worker process.
+
+        Parameters
+        ----------
+        slug : str
+            The notebook's slug (for its progress events).
+        *args, **kwargs
+            Passed to :func:`aselib.pipeline.execute.execute_notebook`.
+
+        Returns
+        -------
+        concurrent.futures.Future
+            Its :class:`aselib.pipeline.execute.RunResult`.
+        """
         return self.pool.submit(_worker_task, slug, *args, **kwargs)
 
     def events(self):
+        """The progress events the workers have sent so far (cell starts), without waiting.
+
+        Yields
+        ------
+        tuple
+            ``(slug, kind, time, info)`` as the workers put them on the queue (``kind`` ``"cell"`` when a cell starts).
+        """
         import queue as queue_module
 
         while True:
@@ -251,6 +414,7 @@ class LocalBackend:
                 return
 
     def stop(self) -> None:
+        """Kill the worker processes (their kernels die with them) and cancel what has not started."""
         for process in list(getattr(self.pool, "_processes", {}).values()):
             try:
                 process.kill()
@@ -259,12 +423,19 @@ class LocalBackend:
         self.pool.shutdown(wait=False, cancel_futures=True)
 
     def close(self) -> None:
+        """Wait for the workers to finish and close the progress queue."""
         self.pool.shutdown(wait=True)
         self.queue.close()
 
 
 class DaskBackend:
-    """The notebooks as tasks on a Dask distributed cluster (`--scheduler ADDRESS`)."""
+    """The notebooks as tasks on a Dask distributed cluster (`--scheduler ADDRESS`).
+
+    Parameters
+    ----------
+    address : str
+        The Dask scheduler's address (``tcp://host:port``).
+    """
 
     def __init__(self, address: str):
         from distributed import Client
@@ -275,15 +446,37 @@ class DaskBackend:
         self.futures = []
 
     def submit(self, slug, *args, **kwargs):
+        """Run one notebook as a task on the cluster (its outputs come back zipped).
+
+        Parameters
+        ----------
+        slug : str
+            The notebook's slug (in the task's key).
+        *args, **kwargs
+            Passed to :func:`aselib.pipeline.execute.execute_notebook`.
+
+        Returns
+        -------
+        distributed.Future
+            Its :class:`aselib.pipeline.execute.RunResult`.
+        """
         future = self.client.submit(_dask_task, slug, *args, pure=False, key=f"notebook-{slug}-{uuid.uuid4().hex}",
                                     stop_event=self.stop_event, **kwargs)
         self.futures.append(future)
         return future
 
     def events(self):
+        """No progress events: a Dask task reports only its end.
+
+        Returns
+        -------
+        iterator
+            An empty iterator.
+        """
         return iter(())
 
     def stop(self) -> None:
+        """Tell the tasks to kill their kernels (a distributed Event), cancel them and close the client."""
         from distributed import Event
 
         try:
@@ -293,6 +486,7 @@ class DaskBackend:
             self.client.close(timeout=5)
 
     def close(self) -> None:
+        """Close the client."""
         self.client.close(timeout=10)
 
 
@@ -307,7 +501,46 @@ def run(notebooks: list[Notebook], overrides: dict[str, dict], root: OutputRoot,
         timeout: float = 600.0, force: bool = False, notebooks_dir: Path, scheduler: str | None = None,
         stop: StopFlag | None = None, log=print, timings: Timings | None = None,
         progress_seconds: float = PROGRESS_SECONDS) -> list[Outcome]:
-    """Execute `notebooks` (those whose recorded inputs changed, or all with `force`) and publish their outputs."""
+    """Execute `notebooks` (those whose recorded inputs changed, or all with `force`) and publish their outputs.
+
+    Parameters
+    ----------
+    notebooks : list of Notebook
+        The selected notebooks.
+    overrides : dict of str to dict
+        Per-notebook parameter overrides (:func:`aselib.pipeline.discovery.bind_overrides`).
+    root : OutputRoot
+        The locked output folder.
+    jobs : int, optional
+        Notebooks run in parallel. Default 1.
+    timeout : float, optional
+        Per-cell timeout, s. Default 600.
+    force : bool, optional
+        Run even the notebooks whose outputs are current.
+    notebooks_dir : pathlib.Path
+        The notebooks folder.
+    scheduler : str, optional
+        Address of a Dask scheduler to run on instead of local workers.
+    stop : StopFlag, optional
+        The flag that SIGINT/SIGTERM set; a new one by default.
+    log : callable, optional
+        Takes each line of the run's log. Default ``print``.
+    timings : Timings, optional
+        Timing history (for the order and the time left); default that of `root`.
+    progress_seconds : float, optional
+        A progress line per running notebook at least this often, s.
+
+    Returns
+    -------
+    list of Outcome
+        One per notebook, in the order of `notebooks`.
+
+    Raises
+    ------
+    Interrupted
+        When stopped by a signal, carrying the outcomes interrupted (the finished ones are published, the running
+        ones' kernels killed and their staging removed).
+    """
     stop = stop or StopFlag()
     timings = timings or Timings(root.path)
     digests = Digests(REPO_ROOT)
@@ -427,7 +660,23 @@ def run(notebooks: list[Notebook], overrides: dict[str, dict], root: OutputRoot,
 
 
 def progress_line(slug: str, s: dict, now: float) -> str:
-    """'  09_bwb_lqr  cell 23/61 (sim = simulate(...)), 95 s, about 40 s left'."""
+    """'  09_bwb_lqr  cell 23/61 (sim = simulate(...)), 95 s, about 40 s left'.
+
+    Parameters
+    ----------
+    slug : str
+        The notebook's slug.
+    s : dict
+        Its running state: ``started`` (time), ``cell`` (None or (info of the running cell, its start time)) and
+        ``history`` (:meth:`Timings.get` of its last run).
+    now : float
+        The current time, s since the epoch.
+
+    Returns
+    -------
+    str
+        The line; the time left is estimated from the last run's per-cell times (or its total).
+    """
     started = s["started"] or now
     text = f"  {slug:<28} "
     if s["cell"] is None:
@@ -449,6 +698,18 @@ def progress_line(slug: str, s: dict, now: float) -> str:
 
 
 def summary(outcomes: list[Outcome]) -> str:
+    """The table of outcomes printed at the end of a run: notebook, status, seconds, and the total.
+
+    Parameters
+    ----------
+    outcomes : list of Outcome
+        The run's outcomes.
+
+    Returns
+    -------
+    str
+        The table, one line per notebook.
+    """
     lines = ["", f"{'notebook':<28} {'status':<11} {'seconds':>8}"]
     lines += [f"{o.slug:<28} {o.status:<11} {o.seconds:8.1f}" for o in outcomes]
     total = sum(o.seconds for o in outcomes)
@@ -457,6 +718,19 @@ def summary(outcomes: list[Outcome]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Command line of the runner (``python -m aselib.pipeline.reproduce --help``).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit status: 0 when every notebook ran or was current, ``EXIT_FAILED`` when one failed, ``EXIT_USAGE`` for a
+        bad command line or parameter, ``EXIT_INTERRUPTED`` when stopped by a signal.
+    """
     parser = argparse.ArgumentParser(prog="python -m aselib.pipeline.reproduce",
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("notebooks", nargs="*", help="numbers ('06') or slugs; default: all")
