@@ -50,9 +50,7 @@ COVERED_PACKAGES: tuple[str, ...] = (
     "aselib.aircraft.bwb.whole_aircraft",
 )
 #: modules inside a covered package that are not yet documented to this standard, each with the reason
-PENDING_MODULES: dict[str, str] = {
-    "aselib.aircraft.transport.linear_model": "being reworked on another branch; document it when that lands",
-}
+PENDING_MODULES: dict[str, str] = {}
 
 SECTION_TITLES = ("Parameters", "Returns", "Yields", "Raises", "Attributes", "Other Parameters", "Notes",
                   "Examples", "See Also", "References", "Warns", "Methods", "Receives", "Warnings")

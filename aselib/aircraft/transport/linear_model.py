@@ -59,6 +59,45 @@ class DerivativeData:
     `coefficients` holds the nondimensional derivatives named in :data:`LONGITUDINAL_COEFFICIENTS` and
     :data:`LATERAL_COEFFICIENTS`; `damage` the increments dC_max at mu = 1 keyed by the coefficient name with a
     leading 'd' (e.g. 'dCn_beta'); `thrust` is the total trim thrust [N] that scales the throttle input.
+
+    Attributes
+    ----------
+    name : str
+        Aircraft name (for messages).
+    rho : float
+        Air density at the flight condition, kg/m^3.
+    u0 : float
+        Trim airspeed, m/s.
+    S : float
+        Wing reference area, m^2.
+    b : float
+        Wing span, m.
+    c : float
+        Mean aerodynamic chord, m.
+    mass : float
+        Mass, kg (weight / g0).
+    Ixx, Iyy, Izz : float
+        Moments of inertia in stability axes, kg m^2.
+    Ixz : float
+        Product of inertia in stability axes, kg m^2 (Ixx Izz - Ixz^2 > 0).
+    thrust : float
+        Total trim thrust, N (scales the throttle input).
+    coefficients : dict of str to float
+        Nondimensional derivatives, per rad (slide 84's table for the B747).
+    damage : dict of str to float
+        Increments dC_max at mu = 1, keyed ``"d" + coefficient`` (slide 84).
+    theta0 : float
+        Trim pitch attitude, rad (0 in stability axes at level flight).
+    x_df_per_thrust : float
+        X_df as a multiple of the trim thrust (1: the throttle input is the thrust change over the trim thrust).
+    dynamic_pressure : float
+        1/2 rho u0^2, Pa (property).
+
+    Raises
+    ------
+    DerivativeDataError
+        If a field is not a finite number, a size or inertia is not positive, Ixx Izz - Ixz^2 <= 0, a coefficient
+        is missing or a damage increment names no coefficient.
     """
 
     name: str
@@ -102,7 +141,18 @@ class DerivativeData:
         return 0.5 * self.rho * self.u0**2
 
     def with_coefficients(self, coefficients: dict) -> "DerivativeData":
-        """A copy with other coefficient values (same mass, geometry and flight condition)."""
+        """A copy with other coefficient values (same mass, geometry and flight condition).
+
+        Parameters
+        ----------
+        coefficients : dict of str to float
+            The new nondimensional derivatives (all of them).
+
+        Returns
+        -------
+        DerivativeData
+            The copy (validated again).
+        """
         from dataclasses import replace
         return replace(self, coefficients=dict(coefficients))
 
@@ -115,7 +165,26 @@ def _finite(value, key):
 
 
 def aircraft_from_dict(data: dict, where: str = "aircraft data") -> DerivativeData:
-    """Build :class:`DerivativeData` from a parsed data file: each entry value/unit/source (aselib.datafile), SI here."""
+    """Build :class:`DerivativeData` from a parsed data file: each entry value/unit/source (aselib.datafile), SI here.
+
+    Parameters
+    ----------
+    data : dict
+        The parsed YAML: sections ``flight_condition``, ``geometry``, ``mass``, ``longitudinal``, ``lateral`` and
+        optionally ``damage`` and ``throttle``.
+    where : str, optional
+        Where the data come from, for messages.
+
+    Returns
+    -------
+    DerivativeData
+        The aircraft in SI (mass = weight / g0, thrust = per-engine thrust x engines).
+
+    Raises
+    ------
+    DerivativeDataError
+        If `data` is not a mapping, a section or a required field is missing, or an entry is malformed.
+    """
     if not isinstance(data, dict):
         raise DerivativeDataError(f"aircraft data must be a mapping, got {type(data).__name__}")
     for section in ("flight_condition", "geometry", "mass", "longitudinal", "lateral"):
@@ -148,7 +217,23 @@ def aircraft_from_dict(data: dict, where: str = "aircraft data") -> DerivativeDa
 
 
 def load_aircraft(path) -> DerivativeData:
-    """Read an aircraft data file (YAML, each field value/unit/source) and convert it to SI."""
+    """Read an aircraft data file (YAML, each field value/unit/source) and convert it to SI.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The YAML file (e.g. data/06_b747_tail_loss_aircraft.yaml).
+
+    Returns
+    -------
+    DerivativeData
+        The aircraft in SI.
+
+    Raises
+    ------
+    DerivativeDataError
+        If the file cannot be read or its data are malformed.
+    """
     try:
         return aircraft_from_dict(_read_yaml(path), where=str(path))
     except DataFileError as exc:
@@ -168,6 +253,18 @@ def dimensional_derivatives(ac: DerivativeData, coefficients: dict | None = None
     Forces per m/s (X_u, Z_w, Y_v ...), per rad/s (Z_q, Y_p ...), per m/s^2 (Z_wdot, M_wdot), per rad of surface
     (X_de ...), per unit throttle (X_df = T0). The speed derivatives include the 2 C_x0 / 2 C_L0 terms
     (Roskam Part I, eqs. 5.25-5.31 forms).
+
+    Parameters
+    ----------
+    ac : DerivativeData
+        The aircraft and flight condition.
+    coefficients : dict of str to float, optional
+        Nondimensional derivatives replacing ``ac.coefficients`` (e.g. the damaged ones).
+
+    Returns
+    -------
+    dict of str to float
+        Derivative name (``"Xu"``, ``"Zwdot"``, ``"Lp"``, ``"N_dr"``, ...) -> value, SI.
     """
     C = ac.coefficients if coefficients is None else coefficients
     rho, u0, S, b, c = ac.rho, ac.u0, ac.S, ac.b, ac.c
@@ -207,21 +304,50 @@ def dimensional_derivatives(ac: DerivativeData, coefficients: dict | None = None
 
 @dataclass(frozen=True)
 class LinearModel:
-    """x' = A x + B u with x in :data:`STATES` order, u in :data:`INPUTS` order (SI)."""
+    """x' = A x + B u with x in :data:`STATES` order, u in :data:`INPUTS` order (SI).
+
+    Attributes
+    ----------
+    A : numpy.ndarray, shape (8, 8)
+        State matrix.
+    B : numpy.ndarray, shape (8, 4)
+        Input matrix.
+    derivatives : dict of str to float
+        The dimensional derivatives it was built from (:func:`dimensional_derivatives`).
+    """
 
     A: np.ndarray
     B: np.ndarray
     derivatives: dict
 
     def ss(self):
-        """As a python-control StateSpace (outputs = states)."""
+        """As a python-control StateSpace (outputs = states).
+
+        Returns
+        -------
+        control.StateSpace
+            8 states, 4 inputs, the 8 states as outputs, named.
+        """
         import control
         return control.ss(self.A, self.B, np.eye(8), np.zeros((8, 4)), states=list(STATES),
                           inputs=list(INPUTS), outputs=list(STATES))
 
 
 def linear_model(ac: DerivativeData, coefficients: dict | None = None) -> LinearModel:
-    """Etkin & Reid eqs. (4.9,18)-(4.9,19) as E x' = F x + G u, returned as A = E^-1 F, B = E^-1 G."""
+    """Etkin & Reid eqs. (4.9,18)-(4.9,19) as E x' = F x + G u, returned as A = E^-1 F, B = E^-1 G.
+
+    Parameters
+    ----------
+    ac : DerivativeData
+        The aircraft and flight condition.
+    coefficients : dict of str to float, optional
+        Nondimensional derivatives replacing ``ac.coefficients``.
+
+    Returns
+    -------
+    LinearModel
+        A, B and the dimensional derivatives (slide 81's model at mu = 0 for the healthy coefficients).
+    """
     d = dimensional_derivatives(ac, coefficients)
     m, u0, g, th = ac.mass, ac.u0, G0, ac.theta0
     E = np.eye(8)
@@ -256,7 +382,23 @@ def linear_model(ac: DerivativeData, coefficients: dict | None = None) -> Linear
 
 
 def check_mu(mu) -> float:
-    """The damage degree as a float in [0, 1], or a ValueError naming the bad value (slide 81)."""
+    """The damage degree as a float in [0, 1], or a ValueError naming the bad value (slide 81).
+
+    Parameters
+    ----------
+    mu : float
+        Damage degree (0 healthy, 1 the full tail loss of slide 84).
+
+    Returns
+    -------
+    float
+        `mu` as a float.
+
+    Raises
+    ------
+    ValueError
+        If `mu` is not a number or not in [0, 1].
+    """
     try:
         value = float(mu)
     except (TypeError, ValueError):
@@ -268,7 +410,19 @@ def check_mu(mu) -> float:
 
 @dataclass(frozen=True)
 class DamagedFamily:
-    """The parameter-dependent model of slide 81: x' = (A - mu dA) x + (B - mu dB) u, mu in [0, 1]."""
+    """The parameter-dependent model of slide 81: x' = (A - mu dA) x + (B - mu dB) u, mu in [0, 1].
+
+    Attributes
+    ----------
+    A : numpy.ndarray, shape (8, 8)
+        Healthy state matrix.
+    B : numpy.ndarray, shape (8, 4)
+        Healthy input matrix.
+    dA : numpy.ndarray, shape (8, 8)
+        State-matrix decrement at mu = 1.
+    dB : numpy.ndarray, shape (8, 4)
+        Input-matrix decrement at mu = 1.
+    """
 
     A: np.ndarray
     B: np.ndarray
@@ -276,23 +430,70 @@ class DamagedFamily:
     dB: np.ndarray
 
     def at(self, mu) -> tuple[np.ndarray, np.ndarray]:
-        """(A - mu dA, B - mu dB); mu outside [0, 1] raises."""
+        """(A - mu dA, B - mu dB); mu outside [0, 1] raises.
+
+        Parameters
+        ----------
+        mu : float
+            Damage degree in [0, 1].
+
+        Returns
+        -------
+        A : numpy.ndarray, shape (8, 8)
+            State matrix at `mu`.
+        B : numpy.ndarray, shape (8, 4)
+            Input matrix at `mu`.
+        """
         mu = check_mu(mu)
         return self.A - mu * self.dA, self.B - mu * self.dB
 
     def ss(self, mu):
+        """The plant at damage degree `mu` as a python-control StateSpace (outputs = states).
+
+        Parameters
+        ----------
+        mu : float
+            Damage degree in [0, 1].
+
+        Returns
+        -------
+        control.StateSpace
+            8 states, 4 inputs, 8 outputs, named.
+        """
         import control
         A, B = self.at(mu)
         return control.ss(A, B, np.eye(8), np.zeros((8, 4)), states=list(STATES), inputs=list(INPUTS),
                           outputs=list(STATES))
 
     def scaled(self, scaling: "StateScaling") -> "DamagedFamily":
-        """The same family in scaled states x_s = T x (inputs unscaled)."""
+        """The same family in scaled states x_s = T x (inputs unscaled).
+
+        Parameters
+        ----------
+        scaling : StateScaling
+            The state scaling T.
+
+        Returns
+        -------
+        DamagedFamily
+            T A T^-1, T B, T dA T^-1, T dB.
+        """
         T, Ti = scaling.T, scaling.T_inv
         return DamagedFamily(T @ self.A @ Ti, T @ self.B, T @ self.dA @ Ti, T @ self.dB)
 
     def open_loop_stability_limit(self, n: int = 2001) -> float:
-        """Smallest mu on an n-point grid at which the open-loop plant has an eigenvalue with Re >= 0 (nan: none)."""
+        """Smallest mu on an n-point grid at which the open-loop plant has an eigenvalue with Re >= 0 (nan: none).
+
+        Parameters
+        ----------
+        n : int, optional
+            Number of grid points on [0, 1]. Default 2001.
+
+        Returns
+        -------
+        float
+            The first unstable mu of the grid, or nan when the plant is stable on all of it.
+        """
         for mu in np.linspace(0.0, 1.0, n):
             if np.max(np.linalg.eigvals(self.A - mu * self.dA).real) >= 0:
                 return float(mu)
@@ -304,6 +505,21 @@ def damaged_family(ac: DerivativeData) -> DamagedFamily:
 
     dA = A(C) - A(C - dC_max) is exact because A and B are linear in the lateral coefficients (slide 80's
     dY_v = 1/2 rho u0 S dCy_beta etc., mapped through the same inertia coupling).
+
+    Parameters
+    ----------
+    ac : DerivativeData
+        The aircraft, with its damage increments.
+
+    Returns
+    -------
+    DamagedFamily
+        The healthy model and its decrements.
+
+    Raises
+    ------
+    DerivativeDataError
+        If the aircraft has no damage increments.
     """
     if not ac.damage:
         raise DerivativeDataError(f"aircraft {ac.name!r} has no damage increments")
@@ -320,12 +536,36 @@ class StateScaling:
     """x_s = T x with T diagonal: u, w, v divided by u0 (so they read as u/u0, ~alpha, ~beta); reversible.
 
     A gain designed on scaled states, u = K_s x_s, is K = K_s T on physical states (:meth:`gain_to_physical`).
+
+    Attributes
+    ----------
+    T : numpy.ndarray, shape (8, 8)
+        The diagonal scaling matrix.
+    T_inv : numpy.ndarray, shape (8, 8)
+        Its inverse (property).
     """
 
     T: np.ndarray
 
     @classmethod
     def by_speed(cls, u0: float) -> "StateScaling":
+        """The scaling that divides u, w and v by the trim speed.
+
+        Parameters
+        ----------
+        u0 : float
+            Trim airspeed, m/s; positive.
+
+        Returns
+        -------
+        StateScaling
+            T = diag(1/u0, 1/u0, 1, 1, 1/u0, 1, 1, 1).
+
+        Raises
+        ------
+        ValueError
+            If `u0` is not positive and finite.
+        """
         if not (math.isfinite(u0) and u0 > 0):
             raise ValueError(f"scaling speed must be positive, got {u0}")
         return cls(np.diag([1 / u0, 1 / u0, 1, 1, 1 / u0, 1, 1, 1]))
@@ -335,20 +575,83 @@ class StateScaling:
         return np.diag(1.0 / np.diag(self.T))
 
     def to_scaled(self, x):
+        """The scaled state x_s = T x.
+
+        Parameters
+        ----------
+        x : array_like, shape (8,)
+            Physical state, :data:`STATES` order.
+
+        Returns
+        -------
+        numpy.ndarray, shape (8,)
+            Scaled state.
+        """
         return self.T @ np.asarray(x, float)
 
     def to_physical(self, xs):
+        """The physical state x = T^-1 x_s.
+
+        Parameters
+        ----------
+        xs : array_like, shape (8,)
+            Scaled state.
+
+        Returns
+        -------
+        numpy.ndarray, shape (8,)
+            Physical state.
+        """
         return self.T_inv @ np.asarray(xs, float)
 
     def gain_to_physical(self, Ks):
+        """The gain on physical states, K = K_s T, of a gain designed on scaled states.
+
+        Parameters
+        ----------
+        Ks : array_like, shape (m, 8)
+            Gain on scaled states.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m, 8)
+            Gain on physical states.
+        """
         return np.asarray(Ks) @ self.T
 
     def gain_to_scaled(self, K):
+        """The gain on scaled states, K_s = K T^-1, of a gain on physical states.
+
+        Parameters
+        ----------
+        K : array_like, shape (m, 8)
+            Gain on physical states.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m, 8)
+            Gain on scaled states.
+        """
         return np.asarray(K) @ self.T_inv
 
 
 @dataclass(frozen=True)
 class Mode:
+    """One rigid-body mode of the linear model (:func:`modes`).
+
+    Attributes
+    ----------
+    name : str
+        ``"short period"``, ``"phugoid"``, ``"Dutch roll"``, ``"roll"`` or ``"spiral"``.
+    eigenvalue : complex
+        Its eigenvalue (upper half-plane for a pair), 1/s.
+    natural_frequency : float
+        |eigenvalue|, rad/s.
+    damping : float
+        Damping ratio -Re / |eigenvalue| (nan for a zero eigenvalue).
+    time_constant : float
+        -1 / Re, s (inf for Re = 0; negative for an unstable mode).
+    """
     name: str
     eigenvalue: complex
     natural_frequency: float   # rad/s
@@ -362,6 +665,21 @@ def modes(A: np.ndarray) -> list[Mode]:
     Classification: the longitudinal pair of larger natural frequency is the short period; in the lateral block
     the complex pair is the Dutch roll, the faster real root the roll mode, the slower the spiral. Raises if the
     eigenstructure does not have that shape (e.g. a heavily damaged plant).
+
+    Parameters
+    ----------
+    A : array_like, shape (8, 8)
+        State matrix with decoupled longitudinal and lateral blocks.
+
+    Returns
+    -------
+    list of Mode
+        Short period, phugoid, Dutch roll, roll, spiral, in that order.
+
+    Raises
+    ------
+    ValueError
+        If `A` is not 8 x 8, its blocks are coupled, or the eigenvalues do not have the shape above.
     """
     A = np.asarray(A, float)
     if A.shape != (8, 8):
@@ -390,7 +708,21 @@ def modes(A: np.ndarray) -> list[Mode]:
 
 @dataclass(frozen=True)
 class SourceInput:
-    """One data-file entry that is a number printed by the source (it carries `paper_id`)."""
+    """One data-file entry that is a number printed by the source (it carries `paper_id`).
+
+    Attributes
+    ----------
+    paper_id : str
+        The id of the number in data/paper.
+    field : str
+        The data-file field (``section.name``).
+    value : float
+        The value as used, in the file's unit.
+    printed : float
+        The value as the source prints it (differs when a typo was corrected).
+    note : str
+        The entry's note (why corrected, where read).
+    """
 
     paper_id: str
     field: str
@@ -400,7 +732,23 @@ class SourceInput:
 
 
 def source_inputs(path) -> list[SourceInput]:
-    """The entries of an aircraft data file that carry a `paper_id`, in file order (for out.result(..., 'used'))."""
+    """The entries of an aircraft data file that carry a `paper_id`, in file order (for out.result(..., 'used')).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The aircraft data file.
+
+    Returns
+    -------
+    list of SourceInput
+        The entries that carry a ``paper_id``.
+
+    Raises
+    ------
+    DerivativeDataError
+        If the file cannot be read or its entries are malformed.
+    """
     try:
         params = parse_parameters(_read_yaml(path), str(path))
     except DataFileError as exc:
