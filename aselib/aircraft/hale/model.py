@@ -87,7 +87,45 @@ ELASTIC_OUTPUTS = ("root_bending_moment", "root_stress", "tip_deflection")
 # ---------------------------------------------------------------------------------------------------------------
 @dataclass
 class HaleTrim:
-    """Straight and level trim (slide 73)."""
+    """Straight and level trim (slide 73).
+
+    Attributes
+    ----------
+    speed : float
+        True airspeed, m/s.
+    altitude : float
+        Altitude, m.
+    density : float
+        Air density there, kg/m^3.
+    alpha : float
+        Body angle of attack, rad (theta = alpha in level flight).
+    elevator : float
+        Elevator deflection, rad, trailing edge down positive.
+    thrust : float
+        Thrust, N.
+    xi : numpy.ndarray, shape (n_modes,)
+        Static modal deflection xi0.
+    CL : float
+        Aircraft lift coefficient (wing and tail, on the wing area).
+    CL_wing : float
+        Wing lift coefficient.
+    residual : numpy.ndarray
+        [X, Z, M, f_e] force balance at the solution (N, N m), nearly zero.
+    tip_deflection : float
+        Static tip deflection, m, up positive.
+    root_bending_moment : float
+        Right-wing root bending moment, N m, tip-up positive.
+    root_stress : float
+        Bending stress at the outer fibre of the root tube, Pa.
+    wing_lift_distribution : numpy.ndarray
+        Lift per unit span at each wing strip, N/m.
+    strip_y : numpy.ndarray
+        Spanwise coordinate of each strip centre, m.
+    u : float
+        Body-axis speed component V cos(alpha), m/s (property).
+    w : float
+        Body-axis speed component V sin(alpha), m/s (property).
+    """
 
     speed: float
     altitude: float
@@ -128,7 +166,32 @@ def _check_condition(ac, speed, altitude):
 
 
 def trim_aircraft(ac: HaleAircraft, speed: float, altitude: float, *, tol: float = 1e-10) -> HaleTrim:
-    """Solve straight and level flight: alpha, elevator, thrust and the static deflection xi0 (slide 73)."""
+    """Solve straight and level flight: alpha, elevator, thrust and the static deflection xi0 (slide 73).
+
+    Parameters
+    ----------
+    ac : aselib.aircraft.hale.structure.HaleAircraft
+        The aircraft.
+    speed : float
+        True airspeed, m/s, within the data file's range.
+    altitude : float
+        Altitude, m, within the data file's range.
+    tol : float, optional
+        Tolerance of the root finder. Default 1e-10.
+
+    Returns
+    -------
+    HaleTrim
+        The trim and its loads.
+
+    Raises
+    ------
+    ValueError
+        For a speed or altitude outside the model's range, or a speed below the stall speed (C_L needed above the
+        airfoil's maximum).
+    RuntimeError
+        If the root finder does not converge to a residual of 1e-8 (of the weight).
+    """
     cond = _check_condition(ac, speed, altitude)
     n = ac.n_modes
     integ = ac.inertia_integrals()
@@ -177,6 +240,27 @@ class HaleModel:
     """The linear aircraft model about trim, with everything needed to use it.
 
     `sys` is a python-control StateSpace with named states, inputs (elevator, aileron, gust) and outputs.
+
+    Attributes
+    ----------
+    sys : control.StateSpace
+        The linear model, named states, inputs and outputs.
+    trim : HaleTrim
+        The trim it is linearised about.
+    aircraft : aselib.aircraft.hale.structure.HaleAircraft
+        The aircraft.
+    variant : str
+        ``"unified"``, ``"deformed_elastic"`` or ``"rigid_deformed"`` (slide 38).
+    aero : str
+        ``"jones"`` (Wagner lag states) or ``"quasi_steady"``.
+    integrals : aselib.aircraft.hale.structure.InertiaIntegrals
+        Inertia integrals at the trim deflection.
+    mass_matrix : numpy.ndarray
+        The longitudinal mass matrix used ([u, w, q, eta]).
+    metadata : dict
+        Build details (e.g. ``gust_delay_poles``).
+    state_names, input_names, output_names : list of str
+        The labels of the StateSpace (properties).
     """
 
     sys: ct.StateSpace
@@ -201,17 +285,64 @@ class HaleModel:
         return list(self.sys.output_labels)
 
     def output_index(self, name: str) -> int:
+        """Index of an output of :attr:`sys` by name.
+
+        Parameters
+        ----------
+        name : str
+            The output's name.
+
+        Returns
+        -------
+        int
+            Its row in C and D.
+
+        Raises
+        ------
+        KeyError
+            For an unknown output (the message lists them).
+        """
         if name not in self.output_names:
             raise KeyError(f"unknown output {name!r} of the {self.variant} model; outputs are {self.output_names}")
         return self.output_names.index(name)
 
     def input_index(self, name: str) -> int:
+        """Index of an input of :attr:`sys` by name.
+
+        Parameters
+        ----------
+        name : str
+            The input's name.
+
+        Returns
+        -------
+        int
+            Its column in B and D.
+
+        Raises
+        ------
+        KeyError
+            For an unknown input (the message lists them).
+        """
         if name not in self.input_names:
             raise KeyError(f"unknown input {name!r}; inputs are {self.input_names}")
         return self.input_names.index(name)
 
     def select(self, outputs=None, inputs=None) -> ct.StateSpace:
-        """The StateSpace restricted to some outputs and inputs (names), all states kept."""
+        """The StateSpace restricted to some outputs and inputs (names), all states kept.
+
+        Parameters
+        ----------
+        outputs : list of str, optional
+            Output names; default all.
+        inputs : list of str, optional
+            Input names; default all.
+
+        Returns
+        -------
+        control.StateSpace
+            The restricted model, in the order given.
+        """
         outputs = self.output_names if outputs is None else list(outputs)
         inputs = self.input_names if inputs is None else list(inputs)
         oi = [self.output_index(o) for o in outputs]
@@ -221,7 +352,22 @@ class HaleModel:
                      outputs=outputs)
 
     def frequency_response(self, output: str, input: str, omega) -> np.ndarray:
-        """Complex frequency response of one channel at angular frequencies omega (rad/s)."""
+        """Complex frequency response of one channel at angular frequencies omega (rad/s).
+
+        Parameters
+        ----------
+        output : str
+            Output name.
+        input : str
+            Input name.
+        omega : array_like
+            Angular frequencies, rad/s.
+
+        Returns
+        -------
+        numpy.ndarray of complex
+            The response at each frequency.
+        """
         s = self.select([output], [input])
         return np.asarray(s(1j * np.asarray(omega, float))).reshape(-1)
 
@@ -233,6 +379,16 @@ class HaleModel:
         mass-normalised modes; aerodynamic lag and gust-delay states are not counted. Sorted by |lambda|
         (descending), each conjugate pair with its positive-imaginary member first (an explicit order: LAPACK's
         order of a pair differs between machines).
+
+        Parameters
+        ----------
+        threshold : float, optional
+            Smallest rigid-body share of the kinetic energy. Default 0.5.
+
+        Returns
+        -------
+        numpy.ndarray of complex
+            The eigenvalues, in that order.
         """
         values, vectors = np.linalg.eig(self.sys.A)
         names = self.state_names
@@ -249,7 +405,13 @@ class HaleModel:
 
     def modal_summary(self) -> list[dict]:
         """The oscillatory eigenvalues (upper half plane) with frequency (Hz), damping ratio and kind ("flight" for
-        rigid-body dominated, "elastic" otherwise; lag and gust-delay poles excluded), sorted by frequency."""
+        rigid-body dominated, "elastic" otherwise; lag and gust-delay poles excluded), sorted by frequency.
+
+        Returns
+        -------
+        list of dict
+            Per mode: ``eigenvalue``, ``frequency_hz``, ``damping``, ``kind``, ``rigid_energy_share``.
+        """
         values, vectors = np.linalg.eig(self.sys.A)
         names = self.state_names
         m, Jyy = self.integrals.m, self.integrals.J[1, 1]
@@ -292,6 +454,44 @@ def build_hale_model(speed: float = 80.0, altitude: float | None = None, n_modes
     (slide 38); aero "jones" (Wagner lag states) or "quasi_steady"; gust_delay: a second-order Pade delay of the
     gust from the wing to the tail. Pass a prebuilt `aircraft` (make_hale_aircraft) to reuse the structure and
     modes across speeds.
+
+    Parameters
+    ----------
+    speed : float, optional
+        True airspeed, m/s. Default 80.
+    altitude : float, optional
+        Altitude, m; default the data file's cruise altitude.
+    n_modes : int, optional
+        Symmetric clamped wing modes. Default 6.
+    variant : str, optional
+        ``"unified"`` (default), ``"deformed_elastic"`` or ``"rigid_deformed"``.
+    aero : str, optional
+        ``"jones"`` (default) or ``"quasi_steady"``.
+    gust_delay : bool, optional
+        Delay the gust from wing to tail (second-order Pade). Default True.
+    aircraft : aselib.aircraft.hale.structure.HaleAircraft, optional
+        A prebuilt aircraft with `n_modes` modes.
+    data : aselib.aircraft.hale.data.HaleData, optional
+        Aircraft data to build from (not with `aircraft`).
+    stiffness_scale : float, optional
+        Factor on E and G after sizing (not with `aircraft`). Default 1.
+    fd_scale : float, optional
+        Factor on the finite-difference steps of the force Jacobians (to check their convergence). Default 1.
+    **unknown
+        Refused: any other keyword is a TypeError.
+
+    Returns
+    -------
+    HaleModel
+        The linear model about trim.
+
+    Raises
+    ------
+    TypeError
+        On an unknown keyword argument.
+    ValueError
+        For an unknown variant or aero model, `aircraft` given with `data` or `stiffness_scale`, or an aircraft whose
+        number of modes differs from `n_modes` (and, from the trim, a flight condition out of range).
     """
     if unknown:
         raise TypeError(f"build_hale_model got unknown keyword arguments {sorted(unknown)}")
@@ -531,7 +731,27 @@ def _assemble_model(ac: HaleAircraft, trim: HaleTrim, integ, Ml, jac: ForceJacob
 
 def build_hale_variants(speed: float = 80.0, altitude: float | None = None, n_modes: int = 6, *,
                         aircraft: HaleAircraft | None = None, **kwargs) -> dict[str, HaleModel]:
-    """The three models of slide 38 at one flight condition, sharing one aircraft build."""
+    """The three models of slide 38 at one flight condition, sharing one aircraft build.
+
+    Parameters
+    ----------
+    speed : float, optional
+        True airspeed, m/s. Default 80.
+    altitude : float, optional
+        Altitude, m; default the cruise altitude.
+    n_modes : int, optional
+        Symmetric clamped wing modes. Default 6.
+    aircraft : aselib.aircraft.hale.structure.HaleAircraft, optional
+        A prebuilt aircraft; built from ``data`` and ``stiffness_scale`` in `kwargs` otherwise.
+    **kwargs
+        Passed to :func:`build_hale_model` (``aero``, ``gust_delay``, ``fd_scale``; ``data`` and
+        ``stiffness_scale`` are used to build the aircraft).
+
+    Returns
+    -------
+    dict of str to HaleModel
+        Variant name -> model.
+    """
     aircraft = make_hale_aircraft(kwargs.pop("data", None), n_modes=n_modes,
                                   stiffness_scale=kwargs.pop("stiffness_scale", 1.0)) if aircraft is None \
         else aircraft

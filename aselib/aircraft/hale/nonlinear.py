@@ -46,7 +46,27 @@ __all__ = ["InertiaExpansion", "inertia_expansion", "inertial_terms", "Nonlinear
 class InertiaExpansion:
     """M(xi) of slide 37 as an exact polynomial in xi: the rigid-rotation patterns of the deformed wing are
     R_r(xi) = R_r0 + sum_k xi_k D_k (D_k the rotation patterns of mode k's displacement), so X1, S2 + X2 are linear
-    and J quadratic in xi."""
+    and J quadratic in xi.
+
+    Attributes
+    ----------
+    m : float
+        Total mass, kg.
+    S1 : numpy.ndarray, shape (3, n)
+        int rho Phi dV (slide 34).
+    S2 : numpy.ndarray, shape (3, n)
+        int rho r~ Phi dV at xi = 0.
+    J0 : numpy.ndarray, shape (3, 3)
+        Inertia tensor at xi = 0, fuselage group included, kg m^2.
+    G : numpy.ndarray, shape (n, 3, 3)
+        D_k' M R_r0, the linear term of J.
+    H : numpy.ndarray, shape (n, n, 3, 3)
+        D_k' M D_l, the quadratic term of J.
+    E : numpy.ndarray, shape (n, 3, n)
+        D_k' M Phi, the linear term of S2 + X2.
+    n : int
+        Number of modes (property).
+    """
 
     m: float
     S1: np.ndarray                 # 3 x n
@@ -61,6 +81,18 @@ class InertiaExpansion:
         return self.S1.shape[1]
 
     def mass_matrix(self, xi) -> np.ndarray:
+        """The mass matrix M(xi) of slide 37 for [V, omega, eta].
+
+        Parameters
+        ----------
+        xi : array_like, shape (n,)
+            Modal coordinates.
+
+        Returns
+        -------
+        numpy.ndarray, shape (6 + n, 6 + n)
+            [[m I, X1', S1], [X1, J(xi), S2 + X2(xi)], [S1', (S2 + X2)', I]] (mass-normalised modes).
+        """
         xi = np.asarray(xi, float)
         s = self.S1 @ xi
         Gx = np.einsum("k,kij->ij", xi, self.G)
@@ -70,7 +102,18 @@ class InertiaExpansion:
         return np.block([[self.m * np.eye(3), X1.T, self.S1], [X1, J, S2X2], [self.S1.T, S2X2.T, np.eye(self.n)]])
 
     def derivatives(self, xi) -> np.ndarray:
-        """dM/dxi_k, shape (n, 6 + n, 6 + n)."""
+        """dM/dxi_k, shape (n, 6 + n, 6 + n).
+
+        Parameters
+        ----------
+        xi : array_like, shape (n,)
+            Modal coordinates.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 6 + n, 6 + n)
+            The exact derivative of :meth:`mass_matrix` with respect to each xi_k.
+        """
         xi = np.asarray(xi, float)
         n = self.n
         out = np.zeros((n, 6 + n, 6 + n))
@@ -87,7 +130,18 @@ class InertiaExpansion:
 
 
 def inertia_expansion(ac: HaleAircraft) -> InertiaExpansion:
-    """The exact xi-polynomial of the mass matrix of ``ac`` (a :class:`aselib.aircraft.hale.model.HaleAircraft`)."""
+    """The exact xi-polynomial of the mass matrix of ``ac`` (a :class:`aselib.aircraft.hale.model.HaleAircraft`).
+
+    Parameters
+    ----------
+    ac : aselib.aircraft.hale.structure.HaleAircraft
+        The aircraft.
+
+    Returns
+    -------
+    InertiaExpansion
+        The polynomial coefficients.
+    """
     base = ac.inertia_integrals()
     Phi, Ms = ac.modes.shapes, ac.M
     R0 = rigid_body_modes(ac.beam.nodes)[:, 3:]
@@ -103,7 +157,26 @@ def inertia_expansion(ac: HaleAircraft) -> InertiaExpansion:
 
 def inertial_terms(expansion: InertiaExpansion, V, omega, xi, eta) -> np.ndarray:
     """N(nu, xi) of the Boltzmann-Hamel equations M(xi) nu' + N = Q (module docstring), 6 + n entries ordered
-    [force (3), moment (3), modal (n)], for body velocity V, angular velocity omega (body axes) and modal xi, eta."""
+    [force (3), moment (3), modal (n)], for body velocity V, angular velocity omega (body axes) and modal xi, eta.
+
+    Parameters
+    ----------
+    expansion : InertiaExpansion
+        The mass matrix as a polynomial in xi.
+    V : array_like, shape (3,)
+        Body velocity, m/s.
+    omega : array_like, shape (3,)
+        Body angular velocity, rad/s.
+    xi : array_like, shape (n,)
+        Modal coordinates.
+    eta : array_like, shape (n,)
+        Modal velocities.
+
+    Returns
+    -------
+    numpy.ndarray, shape (6 + n,)
+        N = M-dot nu + the convective terms (N, N m, modal).
+    """
     V, omega, xi, eta = (np.asarray(a, float) for a in (V, omega, xi, eta))
     nu = np.r_[V, omega, eta]
     M = expansion.mass_matrix(xi)
@@ -118,7 +191,26 @@ def inertial_terms(expansion: InertiaExpansion, V, omega, xi, eta) -> np.ndarray
 def first_order_inertial_terms(m, S1, xi, V, omega) -> np.ndarray:
     """The part of N that :func:`aselib.aircraft.hale.loads.load_channels` already carries (moved to its left-hand
     side):
-    m omega x V, (S1 xi) x (omega x V), S1'(omega x V) -- the terms that survive linearisation about level flight."""
+    m omega x V, (S1 xi) x (omega x V), S1'(omega x V) -- the terms that survive linearisation about level flight.
+
+    Parameters
+    ----------
+    m : float
+        Mass, kg.
+    S1 : numpy.ndarray, shape (3, n)
+        int rho Phi dV.
+    xi : array_like, shape (n,)
+        Modal coordinates.
+    V : array_like, shape (3,)
+        Body velocity, m/s.
+    omega : array_like, shape (3,)
+        Body angular velocity, rad/s.
+
+    Returns
+    -------
+    numpy.ndarray, shape (6 + n,)
+        [force, moment, modal] entries.
+    """
     wv = cross(omega, V)
     return np.r_[m * wv, cross(S1 @ xi, wv), S1.T @ wv]
 
@@ -126,7 +218,26 @@ def first_order_inertial_terms(m, S1, xi, V, omega) -> np.ndarray:
 @dataclass
 class NonlinearHale:
     """x' = rhs(x, u) of the unified nonlinear model, in the layout of the linear plant ``linear`` (its
-    linearisation about ``x_trim``, ``u_trim``)."""
+    linearisation about ``x_trim``, ``u_trim``).
+
+    Attributes
+    ----------
+    rhs : callable
+        ``rhs(x, u) -> x'`` with x absolute (the linear plant's state layout) and u the absolute inputs
+        [elevator rad, aileron rad, gust m/s].
+    outputs : callable
+        ``outputs(x, u)``: increments of the linear model's outputs (same names).
+    x_trim : numpy.ndarray
+        The trim state.
+    u_trim : numpy.ndarray, shape (3,)
+        The trim inputs.
+    linear : aselib.aircraft.hale.model.HaleModel
+        Its linearisation about trim.
+    info : dict
+        Build details.
+    state_names, output_names : list of str
+        Those of the linear model (properties).
+    """
 
     rhs: object
     outputs: object                # outputs(x, u) -> increments of the linear model's outputs (same names)
@@ -148,7 +259,35 @@ def nonlinear_plant(ac: HaleAircraft, speed: float = 80.0, altitude: float | Non
                     aero: str = "jones", gust_delay: bool = True, full_inertia: bool = True) -> NonlinearHale:
     """The nonlinear plant beside its linear model ``build_hale_model(speed, altitude, ac.n_modes, variant,
     aircraft=ac, aero=aero, gust_delay=gust_delay)``. ``full_inertia=False`` keeps only the first-order inertial
-    terms (those of the linear model), for comparison."""
+    terms (those of the linear model), for comparison.
+
+    Parameters
+    ----------
+    ac : aselib.aircraft.hale.structure.HaleAircraft
+        The aircraft.
+    speed : float, optional
+        True airspeed, m/s. Default 80.
+    altitude : float, optional
+        Altitude, m; default the cruise altitude.
+    variant : str, optional
+        ``"unified"`` (default) or ``"deformed_elastic"``.
+    aero : str, optional
+        ``"jones"`` (default) or ``"quasi_steady"``.
+    gust_delay : bool, optional
+        Delay the gust from wing to tail. Default True.
+    full_inertia : bool, optional
+        Keep every inertial term of M(xi) nu' + N (default); False keeps the first-order ones only.
+
+    Returns
+    -------
+    NonlinearHale
+        The plant and its linear model.
+
+    Raises
+    ------
+    ValueError
+        For the ``rigid_deformed`` variant or an unknown one.
+    """
     if variant not in VARIANTS or variant == "rigid_deformed":
         raise ValueError("the nonlinear plant needs an elastic variant ('unified' or 'deformed_elastic'), "
                          f"got {variant!r}")
@@ -251,7 +390,21 @@ def nonlinear_plant(ac: HaleAircraft, speed: float = 80.0, altitude: float | Non
 @dataclass
 class NonlinearRun:
     """A time response of the nonlinear plant: time, inputs (increments about trim), states (absolute), output
-    increments (the linear model's outputs)."""
+    increments (the linear model's outputs).
+
+    Attributes
+    ----------
+    t : numpy.ndarray, shape (N,)
+        Time, s.
+    u : numpy.ndarray, shape (N, 3)
+        Input increments about trim (elevator rad, aileron rad, gust m/s).
+    x : numpy.ndarray, shape (N, n_states)
+        Absolute states.
+    y : numpy.ndarray, shape (N, n_outputs)
+        Output increments.
+    output_names : list of str
+        Names of the columns of `y`.
+    """
 
     t: np.ndarray
     u: np.ndarray
@@ -260,6 +413,18 @@ class NonlinearRun:
     output_names: list
 
     def out(self, name: str) -> np.ndarray:
+        """One output's time history.
+
+        Parameters
+        ----------
+        name : str
+            Output name.
+
+        Returns
+        -------
+        numpy.ndarray, shape (N,)
+            Its increments about trim.
+        """
         return self.y[:, self.output_names.index(name)]
 
 
@@ -267,7 +432,27 @@ def integrate_held(plant: NonlinearHale, dt: float, substeps: int = 1):
     """A function x_next = step(x, u) advancing the nonlinear plant by ``dt`` with the absolute input u held
     (zero-order hold), by ``substeps`` ROS2 steps (:mod:`aselib.dynamics.stiff_integration`) with W = the linear
     plant's A
-    (the exact Jacobian at trim, factorised once)."""
+    (the exact Jacobian at trim, factorised once).
+
+    Parameters
+    ----------
+    plant : NonlinearHale
+        The plant.
+    dt : float
+        Step, s; positive.
+    substeps : int, optional
+        ROS2 steps per `dt`. Default 1.
+
+    Returns
+    -------
+    callable
+        ``step(x, u) -> x_next``.
+
+    Raises
+    ------
+    ValueError
+        If `substeps` is not a positive integer or `dt` is not positive.
+    """
     if int(substeps) != substeps or substeps < 1:
         raise ValueError(f"substeps must be a positive integer, got {substeps}")
     if not dt > 0:
@@ -290,7 +475,33 @@ def simulate_nonlinear(plant: NonlinearHale, t, du, *, substeps: int = 1, x0=Non
     elevator, aileron [rad] about trim, gust [m/s]) held over each interval (zero-order hold), by the Rosenbrock
     W-method ROS2 (:mod:`aselib.dynamics.stiff_integration`) with W = the linear plant's A, ``substeps`` steps per
     interval.
-    Starts from trim (or ``x0``, absolute)."""
+    Starts from trim (or ``x0``, absolute).
+
+    Parameters
+    ----------
+    plant : NonlinearHale
+        The plant.
+    t : array_like, shape (N,)
+        Uniform increasing time grid, s.
+    du : array_like, shape (N, 3)
+        Input increments about trim.
+    substeps : int, optional
+        ROS2 steps per interval. Default 1.
+    x0 : array_like, optional
+        Initial absolute state; default the trim.
+
+    Returns
+    -------
+    NonlinearRun
+        The response.
+
+    Raises
+    ------
+    ValueError
+        If `du` has the wrong shape or `t` is not uniform and increasing.
+    FloatingPointError
+        If the state becomes non-finite.
+    """
     t = np.asarray(t, float)
     du = np.asarray(du, float)
     if du.shape != (len(t), 3):

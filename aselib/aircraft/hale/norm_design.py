@@ -42,7 +42,44 @@ CONTROLS = ("elevator", "aileron")
 class HaleDesignWeights:
     """Slide-52 weights (SI): W_u = 1/(k u_s), W_ref = diag(r_h, r_V)/(tau s + 1), W_e = diag(1/e_h, 1/e_V) (s + z)/(k (s + p))
     on the altitude and airspeed errors,
-    W_s = 1/(k sigma_s), W_g = g_s (static), with k = output_scale; and the rho_i of the mixed objective."""
+    W_s = 1/(k sigma_s), W_g = g_s (static), with k = output_scale; and the rho_i of the mixed objective.
+
+    Attributes
+    ----------
+    output_scale : float
+        k, the common scale of the weighted outputs.
+    control_scale : float
+        u_s, the control deflection scale, rad.
+    reference_time_constant : float
+        tau of the reference filter W_ref, s.
+    error_scale : float
+        e_h, the altitude-error scale, m.
+    error_zero : float
+        z of W_e, rad/s.
+    error_pole : float
+        p of W_e, rad/s (below z).
+    stress_scale : float
+        sigma_s, the root-stress scale, Pa.
+    gust_intensity : float
+        g_s, the gust intensity of W_g, m/s.
+    rho_tracking : float
+        rho_t, weight of the tracking H2 norm in the mixed objective (slide 57).
+    rho_stress : float
+        rho_s, weight of the stress generalised-H2 norm.
+    rho_uncertainty : float
+        Weight on gamma of the LFT channel (slide 54); tried, not in the final design.
+    airspeed_error_scale : float
+        e_V, the airspeed-error scale in W_e, m/s.
+    reference_scale : float
+        r_h, the altitude reference intensity in W_ref, m.
+    airspeed_reference_scale : float
+        r_V, the airspeed reference intensity in W_ref, m/s.
+
+    Raises
+    ------
+    ValueError
+        If a weight is not a positive finite number, or error_pole is not below error_zero.
+    """
 
     output_scale: float
     control_scale: float            # rad
@@ -70,6 +107,25 @@ class HaleDesignWeights:
 
     @classmethod
     def from_file(cls, path=DESIGN_FILE, **overrides) -> "HaleDesignWeights":
+        """The weights of the design file (``weights.*``), in SI, with some replaced.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path, optional
+            The design file; default the project's (``DESIGN_FILE``).
+        **overrides : float
+            Weights to replace, by field name.
+
+        Returns
+        -------
+        HaleDesignWeights
+            The weights.
+
+        Raises
+        ------
+        TypeError
+            For an override that names no weight.
+        """
         p = load_parameters(path)
         values = {f.name: p.si(f"weights.{f.name}") for f in fields(cls)}
         unknown = set(overrides) - set(values)
@@ -79,7 +135,13 @@ class HaleDesignWeights:
         return cls(**values)
 
     def systems(self) -> dict:
-        """Keyword arguments of :func:`aselib.control.two_dof_plant.two_dof_plant`."""
+        """Keyword arguments of :func:`aselib.control.two_dof_plant.two_dof_plant`.
+
+        Returns
+        -------
+        dict
+            ``W_u``, ``W_ref``, ``W_e``, ``W_s`` (static gains or python-control systems) and ``W_d``.
+        """
         k = self.output_scale
         shape = ct.ss(ct.tf([1.0, self.error_zero], [k, k * self.error_pole]))
         W_e = ct.append(shape * (1.0 / self.error_scale), shape * (1.0 / self.airspeed_error_scale))
@@ -97,6 +159,24 @@ def hale_design_plant(model, weights: HaleDesignWeights, *, tracked: Sequence[st
 
     The tracking channel (z_rigid = {e, u}) sees the references only (the rigid-body manoeuvre), unless
     `tracking_sees_gust`; the stress channel (z_flexible = {s, u}) sees the references and the gust.
+
+    Parameters
+    ----------
+    model : aselib.aircraft.hale.model.HaleModel
+        The linear aircraft model.
+    weights : HaleDesignWeights
+        The slide-52 weights.
+    tracked : sequence of str, optional
+        Tracked outputs (default altitude and airspeed, ``TRACKED``).
+    measured : sequence of str, optional
+        Measured outputs (``MEASURED``).
+    tracking_sees_gust : bool, optional
+        Let the tracking channel see the gust too. Default False.
+
+    Returns
+    -------
+    aselib.control.generalized_plant.GeneralizedPlant
+        The weighted plant, with channels ``tracking`` and ``stress``.
     """
     outputs = list(dict.fromkeys(list(measured) + list(tracked) + list(STRESS)))
     G = model.select(outputs, list(CONTROLS) + ["gust"])
@@ -112,7 +192,25 @@ def hale_design_plant(model, weights: HaleDesignWeights, *, tracked: Sequence[st
 @dataclass
 class SpeedFamily:
     """Design plants at the fit speeds in the LMI coordinates x = T x_s (T = `coordinates`), the quadratic fits and
-    the LFT of slide 58."""
+    the LFT of slide 58.
+
+    Attributes
+    ----------
+    speeds : numpy.ndarray
+        The fit speeds, m/s.
+    V0 : float
+        The nominal speed, m/s.
+    scale : float
+        The speed normalisation: dV = (V - V0) / (scale V0).
+    coordinates : numpy.ndarray
+        T, x = T x_s: a diagonal balancing, times the Riccati coordinates if asked.
+    plants : list of aselib.control.generalized_plant.GeneralizedPlant
+        The design plants at `speeds`, in the coordinates x_s.
+    fit_A, fit_B_u, fit_B_w : aselib.control.speed_lft.QuadraticFit
+        Quadratic fits in dV of A, B_u and B_w.
+    lft : aselib.control.speed_lft.SpeedLft
+        The LFT factorisation of the fit (slide 58).
+    """
 
     speeds: np.ndarray
     V0: float
@@ -125,11 +223,33 @@ class SpeedFamily:
     lft: speed_lft.SpeedLft
 
     def to_coordinates(self, plant: GeneralizedPlant) -> GeneralizedPlant:
-        """A design plant (of the same structure, physical states) in this family's coordinates."""
+        """A design plant (of the same structure, physical states) in this family's coordinates.
+
+        Parameters
+        ----------
+        plant : aselib.control.generalized_plant.GeneralizedPlant
+            The plant, physical states.
+
+        Returns
+        -------
+        aselib.control.generalized_plant.GeneralizedPlant
+            The plant in the coordinates x_s.
+        """
         return plant.transform_states(self.coordinates)
 
     def physical_gain(self, K) -> np.ndarray:
-        """A state-feedback gain of the family's plants as a gain on the physical states (K T^-1)."""
+        """A state-feedback gain of the family's plants as a gain on the physical states (K T^-1).
+
+        Parameters
+        ----------
+        K : array_like, shape (n_u, n_x)
+            Gain on the family's coordinates x_s.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_u, n_x)
+            Gain on the physical states.
+        """
         return unscale_gain(K, self.coordinates)
 
     @property
@@ -138,30 +258,93 @@ class SpeedFamily:
         return self.plants[0].with_A(self.fit_A.terms[0], self.fit_B_u.terms[0], self.fit_B_w.terms[0])
 
     def fitted_plant(self, V: float) -> GeneralizedPlant:
+        """The nominal design plant with A, B_u, B_w of the quadratic fit at speed V.
+
+        Parameters
+        ----------
+        V : float
+            Speed, m/s.
+
+        Returns
+        -------
+        aselib.control.generalized_plant.GeneralizedPlant
+            The fitted plant, coordinates x_s.
+        """
         return self.plants[0].with_A(self.fit_A(V), self.fit_B_u(V), self.fit_B_w(V))
 
     def lft_plant(self, V: float) -> GeneralizedPlant:
+        """The nominal design plant with A, B_u, B_w rebuilt from the LFT at speed V (equals :meth:`fitted_plant`).
+
+        Parameters
+        ----------
+        V : float
+            Speed, m/s.
+
+        Returns
+        -------
+        aselib.control.generalized_plant.GeneralizedPlant
+            The plant, coordinates x_s.
+        """
         A, B, Bw = self.lft.reconstruct(float(speed_lft.normalized_speed(V, self.V0, self.scale)))
         return self.plants[0].with_A(A, B, Bw)
 
     def with_uncertainty_channel(self, plant: GeneralizedPlant, name: str = "delta") -> GeneralizedPlant:
         """`plant` (the nominal or a fitted vertex) with the LFT channel u_delta -> y_delta of slide 54 appended;
         for a vertex other than the nominal the channel keeps the nominal's matrices, so an LMI on it belongs at
-        the nominal vertex only (``ChannelSpec(..., vertices=(k,))``)."""
+        the nominal vertex only (``ChannelSpec(..., vertices=(k,))``).
+
+        Parameters
+        ----------
+        plant : aselib.control.generalized_plant.GeneralizedPlant
+            The nominal or a fitted vertex plant, coordinates x_s.
+        name : str, optional
+            Name of the channel. Default ``"delta"``.
+
+        Returns
+        -------
+        aselib.control.generalized_plant.GeneralizedPlant
+            The plant with the channel's inputs first in w.
+        """
         with_channel = speed_lft.add_uncertainty_channel(self.nominal, self.lft, name)
         r = self.lft.B_delta.shape[1]
         return with_channel.with_A(plant.A, plant.B_u, np.hstack([with_channel.B_w[:, :r], plant.B_w]))
 
     def polygon_plants(self, V_min: float, V_max: float, n_tangents: int = 4) -> list:
         """The fitted plant at the vertices of the polygon covering (dV, dV^2) for V_min <= V <= V_max
-        (:func:`aselib.control.speed_lft.covering_polygon`): LMIs at these vertices hold for every speed between."""
+        (:func:`aselib.control.speed_lft.covering_polygon`): LMIs at these vertices hold for every speed between.
+
+        Parameters
+        ----------
+        V_min, V_max : float
+            The speed range, m/s.
+        n_tangents : int, optional
+            Tangent points on the parabola dV^2 of the covering polygon. Default 4.
+
+        Returns
+        -------
+        list of aselib.control.generalized_plant.GeneralizedPlant
+            One plant per vertex.
+        """
         lo, hi = (float(speed_lft.normalized_speed(V, self.V0, self.scale)) for V in (V_min, V_max))
         return speed_lft.polytope_plants(self.nominal, self.fit_A.terms, self.fit_B_u.terms, self.fit_B_w.terms,
                                          speed_lft.covering_polygon(lo, hi, n_tangents))
 
     def relative_misfit(self, plant: GeneralizedPlant, V: float) -> float:
         """max |[A B_u B_w]_fit(V) - [A B_u B_w]_plant| / max |[A B_u B_w]_plant| for a plant at V in the family's
-        coordinates (see :meth:`to_coordinates`)."""
+        coordinates (see :meth:`to_coordinates`).
+
+        Parameters
+        ----------
+        plant : aselib.control.generalized_plant.GeneralizedPlant
+            The real plant at V, in the family's coordinates.
+        V : float
+            Its speed, m/s.
+
+        Returns
+        -------
+        float
+            The relative misfit of the fit.
+        """
         real = np.hstack([plant.A, plant.B_u, plant.B_w])
         fit = np.hstack([self.fit_A(V), self.fit_B_u(V), self.fit_B_w(V)])
         return float(np.abs(fit - real).max() / np.abs(real).max())
@@ -177,6 +360,28 @@ def fit_speed_family(build: Callable[[float], GeneralizedPlant], speeds: Sequenc
     `riccati_channel` names a channel, the Riccati coordinates of that plant and channel
     (:func:`aselib.control.norm_checks.riccati_coordinates`: the H2 optimum's Gramian becomes ~ I, which conditions
     the LMIs).
+
+    Parameters
+    ----------
+    build : callable
+        ``build(V)`` -> the design plant at speed V (physical states).
+    speeds : sequence of float
+        The fit speeds, m/s (at least three).
+    V0 : float
+        The nominal speed, m/s.
+    scale : float, optional
+        Speed normalisation, dV = (V - V0) / (scale V0). Default 0.2.
+    scaling : array_like, optional
+        Diagonal state scaling replacing the balancing.
+    riccati_channel : str, optional
+        Channel whose Riccati coordinates are used.
+    lft_rtol : float, optional
+        Relative rank tolerance of the LFT factorisation. Default 1e-9.
+
+    Returns
+    -------
+    SpeedFamily
+        The plants, fits and LFT.
     """
     speeds = np.asarray(speeds, dtype=float)
     raw = [build(float(V)) for V in speeds]
@@ -197,7 +402,27 @@ def fit_speed_family(build: Callable[[float], GeneralizedPlant], speeds: Sequenc
 # -- gains across models ----------------------------------------------------------------------------------------
 def map_gain(K, from_names: Sequence[str], to_names: Sequence[str]) -> np.ndarray:
     """A state-feedback gain over states `from_names` re-indexed to states `to_names` (zero gain on states the
-    design model lacks). Every designed state must exist in the target."""
+    design model lacks). Every designed state must exist in the target.
+
+    Parameters
+    ----------
+    K : array_like, shape (n_u, len(from_names))
+        The gain.
+    from_names : sequence of str
+        The design model's state names.
+    to_names : sequence of str
+        The target model's state names.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_u, len(to_names))
+        The re-indexed gain.
+
+    Raises
+    ------
+    ValueError
+        If K's columns do not match `from_names` or a designed state is missing from the target.
+    """
     K = np.atleast_2d(np.asarray(K, dtype=float))
     if K.shape[1] != len(from_names):
         raise ValueError(f"K has {K.shape[1]} columns for {len(from_names)} state names")
@@ -216,6 +441,28 @@ def target_state_gain(K, design: GeneralizedPlant, target: GeneralizedPlant, fee
 
     feedback="state": u = K x, re-indexed by state name (:func:`map_gain`). feedback="output": u = K y with the
     target's own measurements (same names as the design's, no feedthrough from w), i.e. K C_y of the target.
+
+    Parameters
+    ----------
+    K : array_like or controller
+        The gain of `design` on its physical states (``"state"``), on its measurements (``"output"``), or a
+        full-order controller with A, B, C, D (``"dynamic"``).
+    design : aselib.control.generalized_plant.GeneralizedPlant
+        The unscaled design plant K was designed on.
+    target : aselib.control.generalized_plant.GeneralizedPlant
+        A design plant of the model the loop is closed around.
+    feedback : str, optional
+        ``"state"`` (default), ``"output"`` or ``"dynamic"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The gain on the target's states.
+
+    Raises
+    ------
+    ValueError
+        For another `feedback`, measurements named differently, or a target with a feedthrough from w to y.
     """
     if feedback == "state":
         return map_gain(K, design.x_names, target.x_names)
@@ -231,7 +478,25 @@ def target_state_gain(K, design: GeneralizedPlant, target: GeneralizedPlant, fee
 def closed_loop_poles(K, design: GeneralizedPlant, target: GeneralizedPlant, feedback: str = "state") -> np.ndarray:
     """Closed-loop poles of `target` (a design plant of another model, unscaled) under the gain K of `design`
     (feedback "state" or "output": a static gain; "dynamic": K a full-order controller with A, B, C, D on the
-    target's measurements, :mod:`aselib.control.dynamic_lmi`)."""
+    target's measurements, :mod:`aselib.control.dynamic_lmi`).
+
+    Parameters
+    ----------
+    K : array_like or controller
+        The gain of `design` on its physical states (``"state"``), on its measurements (``"output"``), or a
+        full-order controller with A, B, C, D (``"dynamic"``).
+    design : aselib.control.generalized_plant.GeneralizedPlant
+        The unscaled design plant K was designed on.
+    target : aselib.control.generalized_plant.GeneralizedPlant
+        A design plant of the model the loop is closed around.
+    feedback : str, optional
+        ``"state"`` (default), ``"output"`` or ``"dynamic"``.
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The eigenvalues of the closed loop.
+    """
     A, _ = augmented_loop(K, design, target, feedback)
     return np.linalg.eigvals(A)
 
@@ -241,6 +506,31 @@ def augmented_loop(K, design: GeneralizedPlant, target: GeneralizedPlant, feedba
 
     feedback "state"/"output": u = K x or K y (:func:`target_state_gain`); "dynamic": x_K' = A_K x_K + B_K y,
     u = C_K x_K + D_K y with the target's own measurements y = C_y x (same names as the design's, no feedthrough).
+
+    Parameters
+    ----------
+    K : array_like or controller
+        The gain of `design` on its physical states (``"state"``), on its measurements (``"output"``), or a
+        full-order controller with A, B, C, D (``"dynamic"``).
+    design : aselib.control.generalized_plant.GeneralizedPlant
+        The unscaled design plant K was designed on.
+    target : aselib.control.generalized_plant.GeneralizedPlant
+        A design plant of the model the loop is closed around.
+    feedback : str, optional
+        ``"state"`` (default), ``"output"`` or ``"dynamic"``.
+
+    Returns
+    -------
+    A_cl : numpy.ndarray
+        Closed-loop state matrix.
+    U : numpy.ndarray
+        The control as a gain on [x; x_K].
+
+    Raises
+    ------
+    ValueError
+        For a dynamic controller with measurements named differently or a feedthrough from w to y (and as
+        :func:`target_state_gain`).
     """
     if feedback != "dynamic":
         Kt = target_state_gain(K, design, target, feedback)
@@ -258,13 +548,46 @@ def augmented_loop(K, design: GeneralizedPlant, target: GeneralizedPlant, feedba
 @dataclass
 class ClosedLoop:
     """Closed loop of a HaleModel with the weights' states and u = K x: inputs [ref_altitude (m), ref_airspeed
-    (m/s), gust (m/s)]; outputs the model's outputs, then the controls, then the modal coordinates xi."""
+    (m/s), gust (m/s)]; outputs the model's outputs, then the controls, then the modal coordinates xi.
+
+    Attributes
+    ----------
+    sys : control.StateSpace
+        The closed loop.
+    output_names : list of str
+        Names of its outputs.
+    n_modes : int
+        Number of modal coordinates among the outputs.
+    """
 
     sys: ct.StateSpace
     output_names: list
     n_modes: int
 
     def simulate(self, t, ref_altitude=0.0, ref_airspeed=0.0, gust=0.0) -> dict:
+        """The closed loop's response to reference and gust time histories.
+
+        Parameters
+        ----------
+        t : array_like
+            Uniform time grid, s.
+        ref_altitude : float or array_like, optional
+            Altitude reference increment, m (scalar: held). Default 0.
+        ref_airspeed : float or array_like, optional
+            Airspeed reference increment, m/s. Default 0.
+        gust : float or array_like, optional
+            Vertical gust velocity, m/s. Default 0.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            Each output's time history by name, and ``"t"``.
+
+        Raises
+        ------
+        FloatingPointError
+            If an output becomes non-finite.
+        """
         t = np.asarray(t, dtype=float)
         U = np.vstack([np.broadcast_to(np.asarray(v, float), t.shape) for v in (ref_altitude, ref_airspeed, gust)])
         resp = ct.forced_response(self.sys, t, U)
@@ -281,6 +604,24 @@ def closed_loop_system(model, K, design: GeneralizedPlant, weights: HaleDesignWe
     states, or the designed measurements).
 
     The weights' states (reference filter, error weights) are the controller's states; the gust enters in m/s.
+
+    Parameters
+    ----------
+    model : aselib.aircraft.hale.model.HaleModel
+        The model the loop is closed around.
+    K : array_like or controller
+        The gain (or dynamic controller) of `design`.
+    design : aselib.control.generalized_plant.GeneralizedPlant
+        The unscaled design plant.
+    weights : HaleDesignWeights
+        The weights (their states become the controller's).
+    feedback : str, optional
+        ``"state"`` (default), ``"output"`` or ``"dynamic"``.
+
+    Returns
+    -------
+    ClosedLoop
+        The closed loop, inputs [ref_altitude, ref_airspeed, gust].
     """
     P = hale_design_plant(model, weights)
     A, Kf = augmented_loop(K, design, P, feedback)
@@ -312,7 +653,43 @@ def simulate_cases(simulation_model: Callable, gains: dict, design: GeneralizedP
     step of `altitude_command` m at t = 0) or "gust" (a 1-cos gust of `gust_amplitude` m/s and `gust_length` m,
     starting at `gust_start` s), and each controller of `gains` (u = K x or K y, `feedback[name]`, designed on
     `design`), the closed loop around simulation_model(V). Returns {(kind, V, name): response}, each response the
-    ClosedLoop.simulate dict plus "max_stress": the spanwise maximum over time of |sigma_trim(y) + dsigma(y, t)|."""
+    ClosedLoop.simulate dict plus "max_stress": the spanwise maximum over time of |sigma_trim(y) + dsigma(y, t)|.
+
+    Parameters
+    ----------
+    simulation_model : callable
+        ``simulation_model(V)`` -> the HaleModel flown at speed V.
+    gains : dict
+        Controller name -> gain or controller.
+    design : aselib.control.generalized_plant.GeneralizedPlant
+        The unscaled design plant.
+    weights : HaleDesignWeights
+        The weights.
+    feedback : dict of str to str
+        Controller name -> ``"state"``, ``"output"`` or ``"dynamic"``.
+    span : SpanwiseStress
+        The spanwise stress per mode.
+    cases : sequence of tuple
+        ``(kind, V m/s, duration s, dt s)``.
+    altitude_command : float
+        Altitude step, m.
+    gust_amplitude : float
+        Gust amplitude, m/s.
+    gust_length : float
+        Gust length, m.
+    gust_start : float
+        Gust start time, s.
+
+    Returns
+    -------
+    dict
+        ``(kind, V, name)`` -> response dict (with ``"max_stress"``, Pa).
+
+    Raises
+    ------
+    ValueError
+        For a case kind other than ``"maneuver"`` or ``"gust"``.
+    """
     from aselib.dynamics.gusts import one_minus_cosine_gust_by_length
 
     responses = {}
@@ -339,17 +716,51 @@ def simulate_cases(simulation_model: Callable, gains: dict, design: GeneralizedP
 @dataclass
 class SpanwiseStress:
     """Bending stress at the inboard end of each right-wing element per unit modal coordinate (Pa), tip-up
-    bending positive (outer fibre), by the mode-displacement method as the model's root_stress."""
+    bending positive (outer fibre), by the mode-displacement method as the model's root_stress.
+
+    Attributes
+    ----------
+    y : numpy.ndarray
+        Spanwise station of each element's inboard end, m (root = 0).
+    per_mode : numpy.ndarray, shape (n_elements, n_modes)
+        Stress per unit modal coordinate, Pa.
+    """
 
     y: np.ndarray                   # spanwise station of each element's inboard end (m, root = 0)
     per_mode: np.ndarray            # (n_elements, n_modes)
 
     def stress(self, xi) -> np.ndarray:
-        """sigma(y) for modal coordinates xi (n_modes,) or (n_modes, n_t) -> (n_elements,) or (n_elements, n_t)."""
+        """sigma(y) for modal coordinates xi (n_modes,) or (n_modes, n_t) -> (n_elements,) or (n_elements, n_t).
+
+        Parameters
+        ----------
+        xi : array_like, shape (n_modes,) or (n_modes, n_t)
+            Modal coordinates.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_elements,) or (n_elements, n_t)
+            Stress, Pa.
+        """
         return self.per_mode @ np.asarray(xi, dtype=float)
 
 
 def spanwise_stress_modal(ac) -> SpanwiseStress:
+    """The bending stress along the right wing per unit modal coordinate (mode-displacement method).
+
+    Each element's end moment under each mode over its tube's section modulus; the sign set by a unit upward tip
+    force so that tip-up bending is positive.
+
+    Parameters
+    ----------
+    ac : aselib.aircraft.hale.structure.HaleAircraft
+        The aircraft.
+
+    Returns
+    -------
+    SpanwiseStress
+        Stations and stress per mode.
+    """
     beam, root, tip = ac.beam, ac.root_node, ac.tip_node
     elements = list(range(root, tip))
     free = np.setdiff1d(np.arange(beam.n_dof), np.r_[6 * root:6 * root + 6])
@@ -370,7 +781,13 @@ def spanwise_stress_modal(ac) -> SpanwiseStress:
 
 # -- the two designs of the notebook ------------------------------------------------------------------------------
 def h2_specs() -> list:
-    """The "H2" controller: the H2 norm of the tracking channel alone (z_rigid, slide 53)."""
+    """The "H2" controller: the H2 norm of the tracking channel alone (z_rigid, slide 53).
+
+    Returns
+    -------
+    list of aselib.control.norm_lmi.ChannelSpec
+        One H2 specification on the tracking channel.
+    """
     from aselib.control.norm_lmi import ChannelSpec
 
     return [ChannelSpec("tracking", "h2")]
@@ -378,7 +795,18 @@ def h2_specs() -> list:
 
 def mixed_specs(weights: HaleDesignWeights) -> list:
     """The mixed controller: rho_t alpha_H2(tracking) + rho_s alpha_Hg(stress) (slide 57, without the H-infinity
-    uncertainty term, which is replaced by imposing the LMIs at several speeds)."""
+    uncertainty term, which is replaced by imposing the LMIs at several speeds).
+
+    Parameters
+    ----------
+    weights : HaleDesignWeights
+        Its rho_tracking and rho_stress weigh the two terms.
+
+    Returns
+    -------
+    list of aselib.control.norm_lmi.ChannelSpec
+        H2 on tracking, generalised H2 on stress.
+    """
     from aselib.control.norm_lmi import ChannelSpec
 
     return [ChannelSpec("tracking", "h2", weights.rho_tracking), ChannelSpec("stress", "hg", weights.rho_stress)]

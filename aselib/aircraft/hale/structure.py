@@ -46,6 +46,23 @@ class InertiaIntegrals:
 
     m (kg); S1 = int rho Phi (3 x n); S2 = int rho r~ Phi (3 x n); X1 = (int rho Phi xi)~ (3 x 3); X2 so that
     S2 + X2 = int rho (r + Phi xi)~ Phi; J = inertia tensor of the deformed aircraft (3 x 3); Mee (n x n).
+
+    Attributes
+    ----------
+    m : float
+        Total mass, kg.
+    S1 : numpy.ndarray, shape (3, n)
+        int rho Phi dV, kg per unit modal coordinate.
+    S2 : numpy.ndarray, shape (3, n)
+        int rho r~ Phi dV about O at the undeformed shape, kg m.
+    X1 : numpy.ndarray, shape (3, 3)
+        (int rho Phi xi dV)~, kg m.
+    X2 : numpy.ndarray, shape (3, n)
+        The deformation's addition to S2, kg m.
+    J : numpy.ndarray, shape (3, 3)
+        Inertia tensor of the deformed aircraft about O, kg m^2.
+    Mee : numpy.ndarray, shape (n, n)
+        Modal mass matrix Phi' M Phi.
     """
 
     m: float
@@ -57,7 +74,13 @@ class InertiaIntegrals:
     Mee: np.ndarray
 
     def mass_matrix(self) -> np.ndarray:
-        """The (6 + n) mass matrix of slide 37: [[m I, X1', S1], [X1, J, S2 + X2], [S1', (S2 + X2)', Mee]]."""
+        """The (6 + n) mass matrix of slide 37: [[m I, X1', S1], [X1, J, S2 + X2], [S1', (S2 + X2)', Mee]].
+
+        Returns
+        -------
+        numpy.ndarray, shape (6 + n, 6 + n)
+            The symmetric mass matrix for [v, omega, xi-dot].
+        """
         top = np.hstack([self.m * np.eye(3), self.X1.T, self.S1])
         mid = np.hstack([self.X1, self.J, self.S2 + self.X2])
         bot = np.hstack([self.S1.T, (self.S2 + self.X2).T, self.Mee])
@@ -66,7 +89,55 @@ class InertiaIntegrals:
 
 @dataclass
 class HaleAircraft:
-    """The flexible aircraft: wing beam model and modes, rigid fuselage group, lifting surfaces (SI, body axes)."""
+    """The flexible aircraft: wing beam model and modes, rigid fuselage group, lifting surfaces (SI, body axes).
+
+    Attributes
+    ----------
+    data : HaleData
+        The aircraft data it was built from.
+    beam : aselib.structures.beams.BeamModel
+        The wing finite-element model, nodes relative to O (the centre of mass).
+    K, M : numpy.ndarray
+        Stiffness and mass matrices of the wing beam (all DOFs).
+    modes : aselib.structures.beams.Modes
+        The symmetric clamped wing modes used as shape functions.
+    all_modes : aselib.structures.beams.Modes
+        All clamped modes computed (symmetric and antisymmetric).
+    symmetric : numpy.ndarray of bool
+        Which of `all_modes` are symmetric.
+    root_node, tip_node : int
+        Node indices of the wing root and of the right tip.
+    wing_mass : float
+        Wing mass (spar and non-structural), kg.
+    spar_mass : float
+        Spar mass, kg.
+    rigid_points : list of tuple
+        The fuselage group: (name, mass kg, position relative to O m, own inertia 3 x 3 kg m^2).
+    wall : numpy.ndarray
+        Spar tube wall thickness per element, m.
+    outer_radius : numpy.ndarray
+        Spar tube outer radius per element, m.
+    wing, tail : aselib.aero.vortex_lattice.Surface
+        The lifting-surface strips of the wing (with ailerons) and the horizontal tail.
+    cg_station : float
+        Station of the undeformed aircraft's centre of mass aft of the nose, m.
+    neutral_point_station : float
+        Station of the neutral point aft of the nose, m.
+    mean_chord : float
+        Mean aerodynamic chord, m.
+    root_moment_modal : numpy.ndarray, shape (n_modes,)
+        Root bending moment per unit modal coordinate, N m, tip-up positive.
+    root_section_modulus : float
+        I / r_o of the spar at the root, m^3.
+    tip_z_modal : numpy.ndarray, shape (n_modes,)
+        z displacement of the right tip per unit modal coordinate, m (down positive).
+    stiffness_scale : float
+        Factor on E and G after sizing (1 as designed).
+    n_modes : int
+        Number of shape functions (property).
+    mass : float
+        Total mass, kg (property).
+    """
 
     data: HaleData
     beam: BeamModel
@@ -101,21 +172,56 @@ class HaleAircraft:
         return self.wing_mass + sum(p[1] for p in self.rigid_points)
 
     def rigid_group_inertia(self) -> np.ndarray:
-        """Inertia tensor of the rigid fuselage group about O."""
+        """Inertia tensor of the rigid fuselage group about O.
+
+        Returns
+        -------
+        numpy.ndarray, shape (3, 3)
+            Sum of each point's own inertia and m (|r|^2 I - r r'), kg m^2.
+        """
         J = np.zeros((3, 3))
         for _, mass, r, own in self.rigid_points:
             J += own + mass * (r @ r * np.eye(3) - np.outer(r, r))
         return J
 
     def rigid_group_first_moment(self) -> np.ndarray:
+        """First moment of mass of the rigid fuselage group about O.
+
+        Returns
+        -------
+        numpy.ndarray, shape (3,)
+            Sum of m r over the group's points, kg m.
+        """
         return sum(mass * r for _, mass, r, _ in self.rigid_points)
 
     def deformation(self, xi) -> np.ndarray:
-        """Nodal displacements (n_nodes x 6) of the wing for modal coordinates xi."""
+        """Nodal displacements (n_nodes x 6) of the wing for modal coordinates xi.
+
+        Parameters
+        ----------
+        xi : array_like, shape (n_modes,)
+            Modal coordinates.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_nodes, 6)
+            Displacements (m) and rotations (rad) of each node.
+        """
         return (self.modes.shapes @ np.asarray(xi, float)).reshape(-1, 6)
 
     def inertia_integrals(self, xi=None) -> InertiaIntegrals:
-        """S1, S2, X1, X2, J, Mee (slide 34) about O, from the finite-element mass matrix; xi = 0 by default."""
+        """S1, S2, X1, X2, J, Mee (slide 34) about O, from the finite-element mass matrix; xi = 0 by default.
+
+        Parameters
+        ----------
+        xi : array_like, shape (n_modes,), optional
+            Modal coordinates of the deformation; zero by default.
+
+        Returns
+        -------
+        InertiaIntegrals
+            The integrals of the deformed aircraft (wing and fuselage group).
+        """
         Phi = self.modes.shapes
         xi = np.zeros(self.n_modes) if xi is None else np.asarray(xi, float)
         R0 = rigid_body_modes(self.beam.nodes)
@@ -157,6 +263,11 @@ def make_hale_aircraft(data: HaleData | None = None, n_modes: int = 6, stiffness
     -------
     HaleAircraft
         Span, area and masses come from `data` as usual.
+
+    Other Parameters
+    ----------------
+    **unknown
+        Refused: any other keyword is a TypeError (a misspelt option never passes silently).
 
     Raises
     ------
@@ -206,6 +317,11 @@ def hale_surfaces(d: HaleData, wing_twist: Callable | None = None) -> tuple[Surf
     (Surface, Surface)
         The wing (with ailerons) and the horizontal tail (all-moving elevator), Glauert flap effectiveness times
         the data file's correction.
+
+    Raises
+    ------
+    ValueError
+        If `wing_twist` does not return one finite angle per strip.
     """
     b, S, lam = d["geometry.wing_span"], d["geometry.wing_area"], d["geometry.wing_taper_ratio"]
     half = b / 2
@@ -528,6 +644,25 @@ def mirrored_modes(beam: BeamModel, K, M, root: int, n_modes: int, parity: int) 
 
     Nodes are mirror images in pairs (i, n - 1 - i) about the root node. Under the reflection y -> -y the DOFs
     [u_x, u_y, u_z, th_x, th_y, th_z] change sign as [+, -, +, -, +, -] (rotations are pseudovectors).
+
+    Parameters
+    ----------
+    beam : aselib.structures.beams.BeamModel
+        The whole wing (both halves), nodes mirrored about the root.
+    K, M : numpy.ndarray
+        Its stiffness and mass matrices.
+    root : int
+        The root node (clamped).
+    n_modes : int
+        Number of modes (lowest frequencies).
+    parity : int
+        +1 for symmetric, -1 for antisymmetric modes.
+
+    Returns
+    -------
+    aselib.structures.beams.Modes
+        Frequencies (rad/s) and mass-normalised shapes over all DOFs, each signed so that its largest entry is
+        positive.
     """
     n_nodes = beam.n_nodes
     right = np.arange(root + 1, n_nodes)
@@ -551,7 +686,18 @@ def mirrored_modes(beam: BeamModel, K, M, root: int, n_modes: int, parity: int) 
 # ---------------------------------------------------------------------------------------------------------------
 def free_free_model(ac: HaleAircraft) -> BeamModel:
     """The whole aircraft as one free-free finite-element model: the wing beam with the rigid fuselage group
-    attached to the root node by rigid links (for checking the unified model's in-vacuo dynamics)."""
+    attached to the root node by rigid links (for checking the unified model's in-vacuo dynamics).
+
+    Parameters
+    ----------
+    ac : HaleAircraft
+        The aircraft.
+
+    Returns
+    -------
+    aselib.structures.beams.BeamModel
+        The wing beam with the fuselage group's points as point masses at the root.
+    """
     model = BeamModel(ac.beam.nodes.copy())
     model.elements = list(ac.beam.elements)
     model.point_masses = list(ac.beam.point_masses)
@@ -563,7 +709,20 @@ def free_free_model(ac: HaleAircraft) -> BeamModel:
 
 def in_vacuo_frequencies(ac: HaleAircraft, xi=None) -> np.ndarray:
     """Natural frequencies (rad/s) of the unified structural model without aerodynamics or gravity: mass matrix
-    of slide 37 with stiffness blockdiag(0_6, Kee). Six zeros (rigid body) then the coupled elastic modes."""
+    of slide 37 with stiffness blockdiag(0_6, Kee). Six zeros (rigid body) then the coupled elastic modes.
+
+    Parameters
+    ----------
+    ac : HaleAircraft
+        The aircraft.
+    xi : array_like, optional
+        Modal coordinates of the deformation the mass matrix is taken at; zero by default.
+
+    Returns
+    -------
+    numpy.ndarray, shape (6 + n_modes,)
+        The frequencies, ascending.
+    """
     Mu = ac.inertia_integrals(xi).mass_matrix()
     Ku = linalg.block_diag(np.zeros((6, 6)), np.diag(ac.modes.omega**2))
     values = linalg.eigh(Ku, Mu, eigvals_only=True)
@@ -572,7 +731,20 @@ def in_vacuo_frequencies(ac: HaleAircraft, xi=None) -> np.ndarray:
 
 def mode_labels(ac: HaleAircraft, modes: Modes | None = None) -> list[str]:
     """Short descriptions of the modes ("1st flap bending", "1st torsion", ...) from their kinetic-energy split
-    over the DOF types (flapwise u_z, in-plane u_x, torsion theta_y, ...)."""
+    over the DOF types (flapwise u_z, in-plane u_x, torsion theta_y, ...).
+
+    Parameters
+    ----------
+    ac : HaleAircraft
+        The aircraft (its mass matrix weighs the energy).
+    modes : aselib.structures.beams.Modes, optional
+        The modes to label; default ``ac.modes``.
+
+    Returns
+    -------
+    list of str
+        One label per mode, numbered per kind.
+    """
     modes = ac.modes if modes is None else modes
     kinds = {2: "flap bending", 0: "in-plane bending", 4: "torsion", 1: "axial", 3: "flap bending", 5: "in-plane"}
     counts: dict[str, int] = {}
