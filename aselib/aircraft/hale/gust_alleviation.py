@@ -48,7 +48,27 @@ OUTPUT_SCALE = {"load_factor": 1.0, "root_stress": 1e-6, "pitch": 1.0, "pitch_ra
 
 @dataclass
 class GlaSetup:
-    """Plant and prediction model at one flight condition, sampled at ``dt``."""
+    """Plant and prediction model at one flight condition, sampled at ``dt``.
+
+    Attributes
+    ----------
+    plant : aselib.aircraft.hale.model.HaleModel
+        The simulated plant (continuous, Jones aerodynamics).
+    model : aselib.aircraft.hale.model.HaleModel
+        The prediction model (continuous).
+    plant_d : control.StateSpace
+        The plant sampled at `dt` (zero-order hold), inputs [elevator, aileron, gust], all plant outputs.
+    mpc_model : aselib.control.mpc.MpcModel
+        The sampled prediction model: tracked outputs z (scaled by ``OUTPUT_SCALE``), 2 controls and the gust.
+    state_map : numpy.ndarray
+        Model states = state_map @ plant states (the measurement map).
+    tracked : tuple of str
+        The tracked outputs z.
+    dt : float
+        Sample time, s.
+    info : dict
+        Sizes, aerodynamic models and the largest off-diagonal of the modal projection.
+    """
 
     plant: object                 # HaleModel (continuous, Jones aero)
     model: object                 # HaleModel of the prediction model (continuous)
@@ -60,6 +80,18 @@ class GlaSetup:
     info: dict = field(default_factory=dict)
 
     def output(self, name: str) -> int:
+        """Index of a plant output by name.
+
+        Parameters
+        ----------
+        name : str
+            Output name.
+
+        Returns
+        -------
+        int
+            Its row in ``plant_d``'s C and D.
+        """
         return list(self.plant_d.output_labels).index(name)
 
 
@@ -72,7 +104,30 @@ def _discrete(sys: ct.StateSpace, dt: float) -> ct.StateSpace:
 def build_gla_setup(plant, model, dt: float, tracked=("load_factor", "root_stress", "pitch")) -> GlaSetup:
     """Sample the plant and the prediction model (two :class:`HaleModel`, built by the caller so they can be
     reused) at ``dt`` and build the measurement map. ``tracked``: the model outputs z of the cost, scaled by
-    :data:`OUTPUT_SCALE` (root stress in MPa)."""
+    :data:`OUTPUT_SCALE` (root stress in MPa).
+
+    Parameters
+    ----------
+    plant : aselib.aircraft.hale.model.HaleModel
+        The plant.
+    model : aselib.aircraft.hale.model.HaleModel
+        The prediction model (quasi-steady, no gust delay, at most the plant's modes).
+    dt : float
+        Sample time, s; positive.
+    tracked : sequence of str, optional
+        Tracked outputs. Default load factor, root stress, pitch.
+
+    Returns
+    -------
+    GlaSetup
+        The sampled plant and model with the measurement map.
+
+    Raises
+    ------
+    ValueError
+        For a non-positive `dt`, a tracked output the model lacks, different inputs, more model modes than plant
+        modes, or model states that cannot be measured (lag or delay states).
+    """
     if not dt > 0:
         raise ValueError(f"sample time dt must be positive, got {dt}")
     unknown = [o for o in tracked if o not in OUTPUT_SCALE or o not in model.output_names]
@@ -112,7 +167,27 @@ def build_gla_setup(plant, model, dt: float, tracked=("load_factor", "root_stres
 
 def crippled(plant_d: ct.StateSpace, *, elevator: float = 1.0, aileron: float = 1.0) -> ct.StateSpace:
     """The plant with control effectiveness scaled (damage): the elevator's and aileron's input columns of B and D
-    multiplied by ``elevator`` and ``aileron`` (1 healthy, 0 lost). The controllers are not told."""
+    multiplied by ``elevator`` and ``aileron`` (1 healthy, 0 lost). The controllers are not told.
+
+    Parameters
+    ----------
+    plant_d : control.StateSpace
+        The sampled plant, inputs [elevator, aileron, gust].
+    elevator : float, optional
+        Elevator effectiveness in [0, 1]. Default 1.
+    aileron : float, optional
+        Aileron effectiveness in [0, 1]. Default 1.
+
+    Returns
+    -------
+    control.StateSpace
+        The damaged plant.
+
+    Raises
+    ------
+    ValueError
+        For an effectiveness outside [0, 1].
+    """
     for name, f in (("elevator", elevator), ("aileron", aileron)):
         if not 0.0 <= f <= 1.0:
             raise ValueError(f"{name} effectiveness must lie in [0, 1], got {f}")
@@ -124,7 +199,21 @@ def crippled(plant_d: ct.StateSpace, *, elevator: float = 1.0, aileron: float = 
 
 @dataclass(frozen=True)
 class LqrGain:
-    """Discrete LQR of the tracked-output cost: u = -K x; X the Riccati solution (MPC terminal weight, slide 50)."""
+    """Discrete LQR of the tracked-output cost: u = -K x; X the Riccati solution (MPC terminal weight, slide 50).
+
+    Attributes
+    ----------
+    K : numpy.ndarray, shape (n_controls, n_states)
+        The gain, u = -K x.
+    X : numpy.ndarray, shape (n_states, n_states)
+        The (symmetrised) Riccati solution.
+    Qx : numpy.ndarray
+        State weight Cz' Q Cz.
+    N : numpy.ndarray
+        Cross weight Cz' Q Dz.
+    R : numpy.ndarray
+        Input weight R + Dz' Q Dz.
+    """
 
     K: np.ndarray
     X: np.ndarray
@@ -135,7 +224,27 @@ class LqrGain:
 
 def lqr_gain(model: MpcModel, Q, R) -> LqrGain:
     """Minimise sum z'Qz + u'Ru with z = Cz x + Dz u (controls only): state weight Cz'QCz, cross term Cz'QDz,
-    input weight R + Dz'QDz; scipy's DARE with the cross term (independent of the MPC code)."""
+    input weight R + Dz'QDz; scipy's DARE with the cross term (independent of the MPC code).
+
+    Parameters
+    ----------
+    model : aselib.control.mpc.MpcModel
+        The sampled prediction model.
+    Q : array_like
+        Weight on the tracked outputs z.
+    R : array_like
+        Weight on the controls.
+
+    Returns
+    -------
+    LqrGain
+        Gain and Riccati solution.
+
+    Raises
+    ------
+    ValueError
+        If the closed loop of the prediction model is not stable.
+    """
     A, B, Cz = model.A, model.B, model.Cz
     Dz = model.Dz[:, :model.n_controls]
     Q, R = np.atleast_2d(Q), np.atleast_2d(R)
@@ -149,7 +258,21 @@ def lqr_gain(model: MpcModel, Q, R) -> LqrGain:
 
 class StateFeedback:
     """u_k = sat(-K x_k): position limits and rate limits (per step) applied by clipping, for
-    :func:`aselib.control.mpc.simulate_closed_loop` (same interface as :class:`MpcController`). K = 0 is "no GLA"."""
+    :func:`aselib.control.mpc.simulate_closed_loop` (same interface as :class:`MpcController`). K = 0 is "no GLA".
+
+    Parameters
+    ----------
+    model : aselib.control.mpc.MpcModel
+        The prediction model (its sizes).
+    K : array_like, shape (n_controls, n_states)
+        The gain.
+    u_min, u_max : array_like, optional
+        Position limits per control, rad; none by default.
+    du_min, du_max : array_like, optional
+        Limits on the change per step, rad; none by default.
+    name : str, optional
+        Reported as the controller's solver. Default ``"lqr"``.
+    """
 
     def __init__(self, model: MpcModel, K, *, u_min=None, u_max=None, du_min=None, du_max=None, name="lqr"):
         m, n = model.n_controls, model.n_states
@@ -161,11 +284,39 @@ class StateFeedback:
         self.reset()
 
     def reset(self, u_prev=None):
+        """Forget the previous control (start of a run).
+
+        Parameters
+        ----------
+        u_prev : array_like, optional
+            The control before the first step; zero by default.
+        """
         m = self.model.n_controls
         self.u_prev = np.zeros(m) if u_prev is None else np.asarray(u_prev, float).reshape(m)
         self.k = 0
 
     def step(self, x, *, reference=None, w_preview=None) -> MpcStep:
+        """The control for the measured state, clipped to the rate and position limits.
+
+        Parameters
+        ----------
+        x : array_like, shape (n_states,)
+            Measured model state.
+        reference : optional
+            Ignored (interface of the MPC).
+        w_preview : None
+            Must be None: state feedback uses no preview.
+
+        Returns
+        -------
+        aselib.control.mpc.MpcStep
+            The control (no solve time, no iterations).
+
+        Raises
+        ------
+        ValueError
+            If a gust preview is given.
+        """
         if w_preview is not None:
             raise ValueError("state feedback cannot use a gust preview")
         u = -self.K @ np.asarray(x, float)
@@ -177,7 +328,29 @@ class StateFeedback:
 
 @dataclass
 class GlaRun:
-    """One gust response: time, gust, controls (rad), all plant outputs (SI), plant states, controller stats."""
+    """One gust response: time, gust, controls (rad), all plant outputs (SI), plant states, controller stats.
+
+    Attributes
+    ----------
+    t : numpy.ndarray, shape (N,)
+        Sample times, s.
+    gust : numpy.ndarray, shape (N,)
+        Gust velocity per sample, m/s.
+    u : numpy.ndarray, shape (N, 2)
+        Controls [elevator, aileron], rad (increments about trim).
+    y : numpy.ndarray, shape (N, n_outputs)
+        Plant outputs, SI increments.
+    x : numpy.ndarray, shape (N, n_states)
+        Plant state increments.
+    output_names, state_names : list of str
+        Names of the columns of `y` and `x`.
+    solve_time : numpy.ndarray
+        Controller time per step, s.
+    iterations : numpy.ndarray
+        Solver iterations per step.
+    elevator, aileron : numpy.ndarray
+        The columns of `u` (properties).
+    """
 
     t: np.ndarray
     gust: np.ndarray
@@ -190,9 +363,33 @@ class GlaRun:
     iterations: np.ndarray
 
     def out(self, name: str) -> np.ndarray:
+        """One plant output's history.
+
+        Parameters
+        ----------
+        name : str
+            Output name.
+
+        Returns
+        -------
+        numpy.ndarray, shape (N,)
+            Its increments.
+        """
         return self.y[:, self.output_names.index(name)]
 
     def state(self, name: str) -> np.ndarray:
+        """One plant state's history.
+
+        Parameters
+        ----------
+        name : str
+            State name.
+
+        Returns
+        -------
+        numpy.ndarray, shape (N,)
+            Its increments.
+        """
         return self.x[:, self.state_names.index(name)]
 
     @property
@@ -208,7 +405,26 @@ def run_gla(setup: GlaSetup, controller, gust, *, plant_d: ct.StateSpace | None 
             preview_steps: int = 0) -> GlaRun:
     """Simulate the discrete plant (``setup.plant_d`` or a damaged one) under ``controller`` from trim (zero
     deviation) for the gust samples ``gust`` (m/s, one per step); outputs y_k at the sample instants.
-    ``preview_steps``: gust samples the controller is told ahead (0: none; state feedback ignores them)."""
+    ``preview_steps``: gust samples the controller is told ahead (0: none; state feedback ignores them).
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    controller : aselib.control.mpc.MpcController or StateFeedback
+        The controller.
+    gust : array_like, shape (N,)
+        Gust samples, m/s.
+    plant_d : control.StateSpace, optional
+        A plant replacing ``setup.plant_d`` (e.g. :func:`crippled`).
+    preview_steps : int, optional
+        Gust samples told ahead to an MPC. Default 0.
+
+    Returns
+    -------
+    GlaRun
+        The response.
+    """
     plant = setup.plant_d if plant_d is None else plant_d
     gust = np.asarray(gust, float).ravel()
     p = preview_steps if isinstance(controller, MpcController) else 0
@@ -221,7 +437,15 @@ def run_gla(setup: GlaSetup, controller, gust, *, plant_d: ct.StateSpace | None 
 @dataclass(frozen=True)
 class GlaMetrics:
     """RMS and peak |.| of the incremental responses (slides 46/49): load factor (g), root stress (MPa),
-    elevator and aileron (deg)."""
+    elevator and aileron (deg).
+
+    Attributes
+    ----------
+    rms : dict of str to float
+        RMS of each signal of ``SIGNALS``.
+    peak : dict of str to float
+        Peak |.| of each.
+    """
 
     rms: dict
     peak: dict
@@ -232,7 +456,20 @@ SIGNALS = ("load_factor", "root_stress", "elevator", "aileron")
 
 def gla_metrics(run: GlaRun, *, skip: int = 0) -> GlaMetrics:
     """RMS sqrt(mean(s^2)) and peak max|s| of each signal of :data:`SIGNALS` from sample ``skip`` on.
-    Increments about trim: the load factor in g, the root stress in MPa, the surfaces in degrees."""
+    Increments about trim: the load factor in g, the root stress in MPa, the surfaces in degrees.
+
+    Parameters
+    ----------
+    run : GlaRun
+        The response.
+    skip : int, optional
+        Samples skipped at the start. Default 0.
+
+    Returns
+    -------
+    GlaMetrics
+        RMS and peaks.
+    """
     sig = {"load_factor": run.out("load_factor"), "root_stress": run.out("root_stress") / 1e6,
            "elevator": np.degrees(run.elevator), "aileron": np.degrees(run.aileron)}
     sig = {k: np.asarray(v)[skip:] for k, v in sig.items()}
@@ -241,7 +478,18 @@ def gla_metrics(run: GlaRun, *, skip: int = 0) -> GlaMetrics:
 
 
 def average_metrics(metrics) -> GlaMetrics:
-    """Average RMS and average peak over realisations (slide 46: 'average RMS and peak values')."""
+    """Average RMS and average peak over realisations (slide 46: 'average RMS and peak values').
+
+    Parameters
+    ----------
+    metrics : iterable of GlaMetrics
+        One per realisation.
+
+    Returns
+    -------
+    GlaMetrics
+        The means.
+    """
     metrics = list(metrics)
     return GlaMetrics({k: float(np.mean([m.rms[k] for m in metrics])) for k in SIGNALS},
                       {k: float(np.mean([m.peak[k] for m in metrics])) for k in SIGNALS})
@@ -249,7 +497,25 @@ def average_metrics(metrics) -> GlaMetrics:
 
 def stress_reduction(peak_controlled: float, peak_reference: float) -> float:
     """Slide 44's stress-level reduction in %: 100 (1 - peak_controlled / peak_reference), peaks of the
-    incremental root stress |sigma - sigma_trim| with and without GLA."""
+    incremental root stress |sigma - sigma_trim| with and without GLA.
+
+    Parameters
+    ----------
+    peak_controlled : float
+        Peak incremental root stress with GLA.
+    peak_reference : float
+        Without GLA (same unit); positive.
+
+    Returns
+    -------
+    float
+        The reduction, %.
+
+    Raises
+    ------
+    ValueError
+        If `peak_reference` is not positive.
+    """
     if not peak_reference > 0:
         raise ValueError(f"reference peak must be positive, got {peak_reference}")
     return 100.0 * (1.0 - peak_controlled / peak_reference)
@@ -260,7 +526,38 @@ def make_controllers(setup: GlaSetup, *, Q, R, Np: int, Nu: int, u_max, du_max, 
     """The controllers of slides 44-46 on one setup: "no_gla" (K = 0), "lqr", "mpc", "mpc_pe" (L = pe_gain I,
     correction profile rho = ``pe_decay``; 0 is slide 42's G_o) and the named variant "mpc_pe_bias" (the same with
     rho = 1: L e_k held as a constant bias). ``u_max``, ``du_max``: symmetric limits (rad, rad per step) for
-    [elevator, aileron]."""
+    [elevator, aileron].
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    Q : array_like
+        Weight on the tracked outputs.
+    R : array_like
+        Weight on [elevator, aileron].
+    Np : int
+        Prediction horizon, steps.
+    Nu : int
+        Control horizon, steps.
+    u_max : array_like
+        Position limits, rad.
+    du_max : array_like
+        Rate limits per step, rad.
+    pe_decay : float, optional
+        Profile rho of the prediction-error correction. Default 0.
+    pe_gain : float, optional
+        L = pe_gain I. Default 1.
+    solver : str, optional
+        QP solver of the MPCs. Default ``"daqp"``.
+    S : array_like, optional
+        Weight on the control moves.
+
+    Returns
+    -------
+    dict
+        Name -> controller, and ``"_lqr_gain"`` -> the :class:`LqrGain`.
+    """
     mm = setup.mpc_model
     lq = lqr_gain(mm, Q, R)
     lim = dict(u_min=-np.asarray(u_max, float), u_max=np.asarray(u_max, float),
@@ -279,7 +576,27 @@ def bending_stress_modal(aircraft, fraction: float) -> tuple[float, np.ndarray]:
     """Bending stress at the outer fibre of the right wing's spar tube per unit modal coordinate xi (Pa), at the
     inboard end of the element that starts at ``fraction`` of the semispan (0: the root, as
     ``aircraft.root_moment_modal / root_section_modulus``), tip-up bending positive; returns (station y, row).
-    sigma = M r_o / I, M from the element's end forces (the beam model's own stiffness)."""
+    sigma = M r_o / I, M from the element's end forces (the beam model's own stiffness).
+
+    Parameters
+    ----------
+    aircraft : aselib.aircraft.hale.structure.HaleAircraft
+        The aircraft.
+    fraction : float
+        Station as a fraction of the semispan, in [0, 1).
+
+    Returns
+    -------
+    y : float
+        Spanwise station, m.
+    row : numpy.ndarray, shape (n_modes,)
+        Stress per unit modal coordinate, Pa.
+
+    Raises
+    ------
+    ValueError
+        For `fraction` outside [0, 1).
+    """
     if not 0.0 <= fraction < 1.0:
         raise ValueError(f"fraction of the semispan must lie in [0, 1), got {fraction}")
     ac, beam = aircraft, aircraft.beam
@@ -302,7 +619,57 @@ def bending_stress_modal(aircraft, fraction: float) -> tuple[float, np.ndarray]:
 
 @dataclass(frozen=True)
 class GlaDesign:
-    """The knobs of data/03_mpc_gla_design.yaml in SI (angles in rad, rates in rad/s)."""
+    """The knobs of data/03_mpc_gla_design.yaml in SI (angles in rad, rates in rad/s).
+
+    Attributes
+    ----------
+    speed : float
+        Flight speed, m/s.
+    altitude : float
+        Altitude, m.
+    plant_modes : int
+        Wing modes of the plant.
+    plant_aero : str
+        Aerodynamics of the plant (``"jones"``).
+    plant_gust_delay : bool
+        Gust delay to the tail in the plant.
+    model_modes : int
+        Wing modes of the prediction model.
+    model_aero : str
+        Aerodynamics of the prediction model.
+    dt : float
+        Sample time, s.
+    Np, Nu : int
+        Prediction and control horizons, steps.
+    Q : numpy.ndarray
+        Weight on (load factor g, root stress MPa, pitch rad, altitude m).
+    R : numpy.ndarray
+        Weight on (elevator, aileron), rad.
+    pe_gain : float
+        Prediction-error gain.
+    pe_decay : float
+        Prediction-error profile rho.
+    u_max : numpy.ndarray
+        Position limits, rad.
+    rate_max : numpy.ndarray
+        Rate limits, rad/s.
+    gust_amplitude : float
+        Gust amplitude (1-cos) and Dryden sigma_w, m/s.
+    gust_start : float
+        Start of the 1-cos gust, s.
+    discrete_duration : float
+        Length of a 1-cos run, s.
+    dryden_scale_length : float
+        Dryden scale length, m.
+    dryden_duration : float
+        Length of a Dryden run, s.
+    dryden_realisations : int
+        Number of seeded realisations.
+    crippled_elevator, crippled_aileron : float
+        Effectiveness of the damaged surfaces, in [0, 1].
+    tracked : tuple of str
+        Tracked outputs, in the order of Q.
+    """
 
     speed: float
     altitude: float
@@ -331,12 +698,40 @@ class GlaDesign:
     tracked: tuple = ("load_factor", "root_stress", "pitch", "altitude")
 
     def replace(self, **changes) -> "GlaDesign":
+        """A copy with some knobs changed.
+
+        Parameters
+        ----------
+        **changes
+            New values by field name.
+
+        Returns
+        -------
+        GlaDesign
+            The copy.
+        """
         from dataclasses import replace
         return replace(self, **changes)
 
 
 def load_gla_design(path) -> GlaDesign:
-    """Read the design data file (every knob with value, unit and source or assumption)."""
+    """Read the design data file (every knob with value, unit and source or assumption).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The design file (data/03_mpc_gla_design.yaml).
+
+    Returns
+    -------
+    GlaDesign
+        The knobs in SI.
+
+    Raises
+    ------
+    aselib.datafile.DataFileError
+        For a non-integer count or a missing model option.
+    """
     from aselib.datafile import DataFileError, load_parameters
 
     p = load_parameters(path)
@@ -368,7 +763,27 @@ def load_gla_design(path) -> GlaDesign:
 
 
 def design_controllers(setup: GlaSetup, design: GlaDesign, *, solver: str = "daqp") -> dict:
-    """:func:`make_controllers` with the design's weights, horizons, limits and correction."""
+    """:func:`make_controllers` with the design's weights, horizons, limits and correction.
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    design : GlaDesign
+        The design knobs.
+    solver : str, optional
+        QP solver. Default ``"daqp"``.
+
+    Returns
+    -------
+    dict
+        As :func:`make_controllers`.
+
+    Raises
+    ------
+    ValueError
+        If the setup tracks other outputs than the design weighs.
+    """
     if setup.tracked != design.tracked:
         raise ValueError(f"the setup tracks {setup.tracked}, the design weights {design.tracked}")
     return make_controllers(setup, Q=design.Q, R=design.R, Np=design.Np, Nu=design.Nu, u_max=design.u_max,
@@ -381,7 +796,22 @@ CONTROLLERS = ("no_gla", "lqr", "mpc", "mpc_pe", "mpc_pe_bias")
 
 def build_setup_from_design(design: GlaDesign, plant_aircraft, model_aircraft) -> GlaSetup:
     """Plant and prediction model of the design at its flight condition (aircraft built once by the caller with
-    ``make_hale_aircraft(n_modes=design.plant_modes)`` and ``(n_modes=design.model_modes)``)."""
+    ``make_hale_aircraft(n_modes=design.plant_modes)`` and ``(n_modes=design.model_modes)``).
+
+    Parameters
+    ----------
+    design : GlaDesign
+        The design knobs.
+    plant_aircraft : aselib.aircraft.hale.structure.HaleAircraft
+        Aircraft with the plant's modes.
+    model_aircraft : aselib.aircraft.hale.structure.HaleAircraft
+        Aircraft with the prediction model's modes.
+
+    Returns
+    -------
+    GlaSetup
+        The setup.
+    """
     from aselib.aircraft.hale.model import build_hale_model
 
     plant = build_hale_model(design.speed, design.altitude, design.plant_modes, "unified", aircraft=plant_aircraft,
@@ -393,7 +823,30 @@ def build_setup_from_design(design: GlaDesign, plant_aircraft, model_aircraft) -
 
 def one_minus_cosine_runs(setup: GlaSetup, controllers: dict, design: GlaDesign, durations, *,
                           plant_d=None, names=CONTROLLERS, preview_steps: int = 0) -> dict:
-    """1-cos gusts of the design's amplitude and the given durations L_g (s): {(controller, L_g): GlaRun}."""
+    """1-cos gusts of the design's amplitude and the given durations L_g (s): {(controller, L_g): GlaRun}.
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    controllers : dict
+        Controllers by name (:func:`make_controllers`).
+    design : GlaDesign
+        The design knobs.
+    durations : sequence of float
+        1-cos gust durations L_g, s.
+    plant_d : control.StateSpace, optional
+        A plant replacing the setup's.
+    names : sequence of str, optional
+        Controllers to run. Default all.
+    preview_steps : int, optional
+        Gust samples told ahead. Default 0.
+
+    Returns
+    -------
+    dict
+        ``(controller, L_g)`` -> :class:`GlaRun`.
+    """
     t = np.arange(int(round(design.discrete_duration / setup.dt))) * setup.dt
     runs = {}
     for Lg in durations:
@@ -405,7 +858,24 @@ def one_minus_cosine_runs(setup: GlaSetup, controllers: dict, design: GlaDesign,
 
 
 def one_minus_cosine_gust(setup: GlaSetup, design: GlaDesign, duration: float, t=None) -> np.ndarray:
-    """The design's 1-cos gust of duration L_g (s) sampled at the setup's step (m/s)."""
+    """The design's 1-cos gust of duration L_g (s) sampled at the setup's step (m/s).
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    design : GlaDesign
+        The design knobs.
+    duration : float
+        Gust duration L_g, s.
+    t : array_like, optional
+        Sample times; default the design's run length at the setup's step.
+
+    Returns
+    -------
+    numpy.ndarray
+        Gust velocity per sample, m/s.
+    """
     from aselib.dynamics.gusts import one_minus_cosine_gust_by_duration
 
     t = np.arange(int(round(design.discrete_duration / setup.dt))) * setup.dt if t is None else t
@@ -414,7 +884,22 @@ def one_minus_cosine_gust(setup: GlaSetup, design: GlaDesign, duration: float, t
 
 def stress_reductions(runs: dict, durations, names=None) -> dict:
     """Slide 44's table from :func:`one_minus_cosine_runs`: {(controller, L_g): % reduction of the peak
-    incremental root stress relative to no GLA} for the controllers run (all but no GLA)."""
+    incremental root stress relative to no GLA} for the controllers run (all but no GLA).
+
+    Parameters
+    ----------
+    runs : dict
+        As :func:`one_minus_cosine_runs` returns them (with ``no_gla``).
+    durations : sequence of float
+        1-cos gust durations L_g, s.
+    names : sequence of str, optional
+        Controllers; default all run but no GLA.
+
+    Returns
+    -------
+    dict
+        ``(controller, L_g)`` -> reduction, %.
+    """
     table = {}
     for Lg in durations:
         ref = gla_metrics(runs[("no_gla", float(Lg))]).peak["root_stress"]
@@ -436,7 +921,33 @@ def dryden_runs(setup: GlaSetup, controllers: dict, design: GlaDesign, *, names=
                 sigma_w: float | None = None, preview_steps: int = 0, mapper=None) -> dict:
     """Seeded Dryden realisations (seeds 0..n-1, sigma_w = the design's gust amplitude unless given):
     {controller: [GlaRun per seed]}; ``preview_steps`` gust samples told ahead to the MPCs. Each controller flies
-    all realisations in seed order; ``mapper(func, cases)`` (optional) maps that over the controllers."""
+    all realisations in seed order; ``mapper(func, cases)`` (optional) maps that over the controllers.
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    controllers : dict
+        Controllers by name (:func:`make_controllers`).
+    design : GlaDesign
+        The design knobs.
+    names : sequence of str, optional
+        Controllers to run. Default all.
+    plant_d : control.StateSpace, optional
+        A plant replacing the setup's.
+    sigma_w : float, optional
+        Gust intensity, m/s; default the design's amplitude.
+    preview_steps : int, optional
+        Gust samples told ahead. Default 0.
+    mapper : callable, optional
+        ``mapper(func, cases)`` mapping the independent cases in order (e.g. aselib.pipeline.sweep.map_cases, in
+        parallel); a plain loop by default.
+
+    Returns
+    -------
+    dict of str to list of GlaRun
+        Controller -> one run per seed.
+    """
     from aselib.dynamics.gusts import dryden_time_series
 
     sigma = design.gust_amplitude if sigma_w is None else sigma_w
@@ -455,7 +966,29 @@ def _dryden_case(setup, gusts_, plant_d, preview_steps, controller) -> list:
 def input_weight_sweep(setup: GlaSetup, design: GlaDesign, scales, durations, *, solver: str = "daqp",
                        mapper=None) -> np.ndarray:
     """Slide-44 reductions with the input weight R scaled by each of ``scales``: array [scale, controller
-    (lqr, mpc, mpc_pe, mpc_pe_bias), duration] in %. ``mapper(func, cases)`` (optional) maps over the scales."""
+    (lqr, mpc, mpc_pe, mpc_pe_bias), duration] in %. ``mapper(func, cases)`` (optional) maps over the scales.
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    design : GlaDesign
+        The design knobs.
+    scales : sequence of float
+        Factors on R.
+    durations : sequence of float
+        1-cos gust durations L_g, s.
+    solver : str, optional
+        QP solver. Default ``"daqp"``.
+    mapper : callable, optional
+        ``mapper(func, cases)`` mapping the independent cases in order (e.g. aselib.pipeline.sweep.map_cases, in
+        parallel); a plain loop by default.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(scales), 4, len(durations))
+        Reductions, %.
+    """
     durations = [float(Lg) for Lg in durations]
     rows = _mapped(mapper, functools.partial(_input_weight_case, setup, design, durations, solver), scales)
     return np.array(rows, dtype=float).reshape(len(rows), len(CONTROLLERS) - 1, len(durations))
@@ -468,7 +1001,20 @@ def _input_weight_case(setup, design, durations, solver, scale) -> list:
 
 
 def spans(values, target: float) -> bool:
-    """True when ``target`` lies within [min, max] of ``values`` (a sweep brackets the source's number)."""
+    """True when ``target`` lies within [min, max] of ``values`` (a sweep brackets the source's number).
+
+    Parameters
+    ----------
+    values : array_like
+        The swept values.
+    target : float
+        The source's number.
+
+    Returns
+    -------
+    bool
+        Whether min(values) <= target <= max(values).
+    """
     values = np.asarray(values, float)
     return bool(values.min() <= target <= values.max())
 
@@ -477,7 +1023,31 @@ def preview_sweep(setup: GlaSetup, controllers: dict, design: GlaDesign, preview
                   names=("mpc", "mpc_pe"), *, mapper=None) -> np.ndarray:
     """Slide-44 reductions (%) when the MPCs are told the next p gust samples, p in ``previews`` (0: none):
     array [preview, controller (``names``), duration]. The no-GLA reference does not depend on p.
-    ``mapper(func, cases)`` (optional) maps over the previews."""
+    ``mapper(func, cases)`` (optional) maps over the previews.
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    controllers : dict
+        Controllers by name (:func:`make_controllers`).
+    design : GlaDesign
+        The design knobs.
+    previews : sequence of int
+        Preview lengths p, samples.
+    durations : sequence of float
+        1-cos gust durations L_g, s.
+    names : sequence of str, optional
+        MPCs to run. Default ``("mpc", "mpc_pe")``.
+    mapper : callable, optional
+        ``mapper(func, cases)`` mapping the independent cases in order (e.g. aselib.pipeline.sweep.map_cases, in
+        parallel); a plain loop by default.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(previews), len(names), len(durations))
+        Reductions, %.
+    """
     durations = [float(Lg) for Lg in durations]
     names = tuple(names)
     ref = one_minus_cosine_runs(setup, controllers, design, durations, names=("no_gla",))
@@ -494,7 +1064,22 @@ def _preview_case(setup, controllers, design, durations, names, ref, p) -> list:
 
 def crossing(x, y, target: float) -> float:
     """The first x at which the piecewise-linear curve y(x) reaches ``target`` (NaN if it never does): where a
-    swept unknown meets the source's value."""
+    swept unknown meets the source's value.
+
+    Parameters
+    ----------
+    x : array_like
+        Swept values.
+    y : array_like
+        Curve values at `x`.
+    target : float
+        The value sought.
+
+    Returns
+    -------
+    float
+        The interpolated x, or NaN.
+    """
     x, y = np.asarray(x, float), np.asarray(y, float)
     for i in range(len(x) - 1):
         lo, hi = sorted((y[i], y[i + 1]))
@@ -507,7 +1092,19 @@ def crossing(x, y, target: float) -> float:
 class DrydenStatistics:
     """Statistics over Dryden realisations of one controller: per-realisation RMS and peak arrays (realisation x
     signal, :data:`SIGNALS` order), their means (slide 46's 'average RMS and peak'), and the ratio of each RMS to the
-    no-GLA RMS of the same realisation (mean and standard deviation over the realisations)."""
+    no-GLA RMS of the same realisation (mean and standard deviation over the realisations).
+
+    Attributes
+    ----------
+    rms : numpy.ndarray, shape (n, 4)
+        RMS per realisation and signal.
+    peak : numpy.ndarray, shape (n, 4)
+        Peak per realisation and signal.
+    ratio_rms : numpy.ndarray, shape (n, 4)
+        RMS over the reference's RMS on the same gust (NaN for the surfaces).
+    n : int
+        Number of realisations (property).
+    """
 
     rms: np.ndarray
     peak: np.ndarray
@@ -518,16 +1115,61 @@ class DrydenStatistics:
         return self.rms.shape[0]
 
     def mean(self, kind: str, signal: str) -> float:
+        """Mean over the realisations of one statistic of one signal.
+
+        Parameters
+        ----------
+        kind : str
+            ``"rms"``, ``"peak"`` or ``"ratio_rms"``.
+        signal : str
+            One of ``SIGNALS``.
+
+        Returns
+        -------
+        float
+            The mean.
+        """
         return float(np.mean(getattr(self, kind)[:, SIGNALS.index(signal)]))
 
     def std(self, kind: str, signal: str) -> float:
-        """Sample standard deviation over the realisations (ddof = 1)."""
+        """Sample standard deviation over the realisations (ddof = 1).
+
+        Parameters
+        ----------
+        kind : str
+            ``"rms"``, ``"peak"`` or ``"ratio_rms"``.
+        signal : str
+            One of ``SIGNALS``.
+
+        Returns
+        -------
+        float
+            The standard deviation.
+        """
         return float(np.std(getattr(self, kind)[:, SIGNALS.index(signal)], ddof=1))
 
 
 def dryden_statistics(runs: dict, reference: str = "no_gla") -> dict:
     """{controller: DrydenStatistics} from :func:`dryden_runs` (all controllers flew the same realisations);
-    ratios to the ``reference`` controller's RMS on the same realisation, for load factor and root stress."""
+    ratios to the ``reference`` controller's RMS on the same realisation, for load factor and root stress.
+
+    Parameters
+    ----------
+    runs : dict of str to list of GlaRun
+        As :func:`dryden_runs` returns them.
+    reference : str, optional
+        The reference controller. Default ``"no_gla"``.
+
+    Returns
+    -------
+    dict of str to DrydenStatistics
+        Per controller.
+
+    Raises
+    ------
+    ValueError
+        If the reference was not run or a controller flew another number of realisations.
+    """
     if reference not in runs:
         raise ValueError(f"the reference controller {reference!r} was not run (runs: {sorted(runs)})")
     ref = np.array([[gla_metrics(r).rms[s] for s in SIGNALS] for r in runs[reference]])
@@ -549,7 +1191,21 @@ def dryden_statistics(runs: dict, reference: str = "no_gla") -> dict:
 @dataclass(frozen=True)
 class StressReading:
     """One reading of a printed stress table (slides 46, 49): the stress values (MPa) it implies for each row, and
-    what it predicts: peak / RMS per row and RMS stress per RMS g."""
+    what it predicts: peak / RMS per row and RMS stress per RMS g.
+
+    Attributes
+    ----------
+    name : str
+        ``"as_printed"`` or ``"pa_mantissa"``.
+    rms_mpa : numpy.ndarray
+        RMS stress per row, MPa.
+    peak_mpa : numpy.ndarray
+        Peak stress per row, MPa.
+    peak_over_rms : numpy.ndarray
+        Peak / RMS per row.
+    mpa_per_g : numpy.ndarray
+        RMS stress per RMS load factor, MPa/g.
+    """
 
     name: str
     rms_mpa: np.ndarray
@@ -569,7 +1225,27 @@ def stress_readings(rms_printed, peak_printed, load_factor_rms) -> dict:
 
     A lost decimal digit of the four impossible peaks ("1.0166" for 10.166 MPa) gives the same peak/RMS as
     "pa_mantissa" and the stress per g of "as_printed"; the readings differ by the overall scale, which the stress per
-    g decides against the talk's other slides."""
+    g decides against the talk's other slides.
+
+    Parameters
+    ----------
+    rms_printed : array_like
+        The RMS column as printed.
+    peak_printed : array_like
+        The peak column as printed.
+    load_factor_rms : array_like
+        RMS load factor of the same rows, g.
+
+    Returns
+    -------
+    dict of str to StressReading
+        The two readings.
+
+    Raises
+    ------
+    ValueError
+        For rows of different shapes, or a printed value outside [1, 10) (no mantissa reading).
+    """
     rms, peak, n = (np.asarray(a, float) for a in (rms_printed, peak_printed, load_factor_rms))
     if not (rms.shape == peak.shape == n.shape):
         raise ValueError("rms, peak and load factor rows must have the same shape")
@@ -589,7 +1265,35 @@ def run_gla_nonlinear(setup: GlaSetup, controller, gust, plant, *, substeps: int
     state layout as ``setup.plant``): the controller measures state_map (x - x_trim) at each sample, its move and
     the gust sample are held over the step (zero-order hold, as in the discrete linear plant) and the plant is
     integrated by ROS2 with ``substeps`` steps per sample.
-    Outputs are increments about trim, controls increments about the trim elevator."""
+    Outputs are increments about trim, controls increments about the trim elevator.
+
+    Parameters
+    ----------
+    setup : GlaSetup
+        Plant and prediction model.
+    controller : aselib.control.mpc.MpcController or StateFeedback
+        The controller.
+    gust : array_like, shape (N,)
+        Gust samples, m/s.
+    plant : aselib.aircraft.hale.nonlinear.NonlinearHale
+        The nonlinear plant.
+    substeps : int, optional
+        ROS2 steps per sample. Default 8.
+    preview_steps : int, optional
+        Gust samples told ahead to an MPC. Default 0.
+
+    Returns
+    -------
+    GlaRun
+        The response (states as increments about trim).
+
+    Raises
+    ------
+    ValueError
+        If the plant's states differ from the setup's plant.
+    FloatingPointError
+        If the state becomes non-finite.
+    """
     from aselib.aircraft.hale.nonlinear import integrate_held
 
     if plant.state_names != setup.plant.state_names:
@@ -622,7 +1326,29 @@ def run_gla_nonlinear(setup: GlaSetup, controller, gust, plant, *, substeps: int
 
 def variance_share_below(signal, dt: float, f_cut: float, *, segment: int = 512) -> float:
     """Share of the variance of ``signal`` (sampled every ``dt`` s) at frequencies below ``f_cut`` (Hz), from its
-    Welch power spectral density (Hann segments of ``segment`` samples): where a turbulence response lives."""
+    Welch power spectral density (Hann segments of ``segment`` samples): where a turbulence response lives.
+
+    Parameters
+    ----------
+    signal : array_like
+        The samples.
+    dt : float
+        Sample time, s; positive.
+    f_cut : float
+        Cut-off frequency, Hz; positive.
+    segment : int, optional
+        Welch segment length, samples. Default 512.
+
+    Returns
+    -------
+    float
+        The share, in [0, 1].
+
+    Raises
+    ------
+    ValueError
+        If `f_cut` or `dt` is not positive.
+    """
     from scipy.signal import welch
 
     x = np.asarray(signal, float)
