@@ -58,7 +58,85 @@ class MDOInfeasibleError(MDOError):
 # --------------------------------------------------------------------------------------------------------------
 @dataclass
 class MDOConfig:
-    """All inputs of the optimisation (SI); `from_file` reads data/05_mdo_design.yaml."""
+    """All inputs of the optimisation (SI); `from_file` reads data/05_mdo_design.yaml.
+
+    Attributes
+    ----------
+    span0 : float
+        Baseline span (slide 65), m.
+    area0 : float
+        Baseline wing area, m^2.
+    taper : float
+        Taper ratio.
+    spar_fraction : float
+        Spar position, fraction of the chord.
+    t_over_c : float
+        Thickness-to-chord ratio of the tube's envelope.
+    E, G : float
+        Young's and shear moduli of the spar, Pa.
+    density : float
+        Spar material density, kg/m^3.
+    sigma_ult : float
+        Ultimate strength, Pa.
+    safety_factor : float
+        Factor between ultimate and allowable stress.
+    fixed_mass : float
+        Mass besides the wing (fuselage, payload, systems), kg.
+    nonstructural_areal_weight : float
+        Wing mass besides the spar, per unit area, kg/m^2.
+    other_drag_area : float
+        Drag area of the rest of the aircraft, m^2.
+    section_lift_slope : float
+        Airfoil lift-curve slope, 1/rad.
+    cl_max : float
+        Largest cruise lift coefficient allowed.
+    num_y, num_x : int
+        Vortex-lattice mesh nodes spanwise (full span, odd) and chordwise.
+    speed : float
+        Cruise speed, m/s.
+    altitude : float
+        Altitude, m.
+    limit_load_factor : float
+        Manoeuvre limit load factor.
+    gust_velocity : float
+        Design gust velocity (EAS), m/s.
+    load_alleviation_reduction : float
+        Fraction of the load above 1 g the controller removes, in [0, 1).
+    span_min, span_max : float
+        Span bounds, m.
+    chord_scale_min, chord_scale_max : float
+        Chord-multiplier bounds.
+    twist_min, twist_max : float
+        Twist bounds, deg.
+    thickness_min, thickness_max : float
+        Spar wall bounds, m.
+    n_twist_cp, n_thickness_cp : int
+        Control points of twist and wall.
+    initial_thickness : float
+        Wall of the baseline spar, m.
+    optimizer_tol : float
+        SLSQP tolerance.
+    optimizer_maxiter : int
+        SLSQP iteration limit.
+    objective : str
+        ``"power"`` (minimise) or ``"endurance_factor"`` (maximise).
+    maneuver_alleviation_reduction : float or None
+        Reduction at the manoeuvre point; None for the same as the gust's.
+    free_planform : bool
+        False holds span and chord scale at the starting design.
+    maneuver_reduction : float
+        The reduction applied at the manoeuvre point (property).
+    root_chord0 : float
+        Baseline root chord, m (property).
+    atmosphere : aselib.dynamics.atmosphere.AtmosphereState
+        ISA at the altitude (property).
+
+    Raises
+    ------
+    MDOError
+        For an unknown objective, a reduction outside [0, 1), an even or too small num_y, too few control points,
+        or a lower bound not below its upper bound.
+    """
 
     span0: float
     area0: float
@@ -106,6 +184,25 @@ class MDOConfig:
 
     @classmethod
     def from_file(cls, path=DATA_FILE, **overrides) -> "MDOConfig":
+        """The settings of the design file in SI (twist in degrees, as OpenAeroStruct takes it), with some replaced.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path, optional
+            The design file; default data/05_mdo_design.yaml.
+        **overrides
+            Settings to replace, by field name.
+
+        Returns
+        -------
+        MDOConfig
+            The settings.
+
+        Raises
+        ------
+        MDOError
+            For an override that names no setting.
+        """
         p = load_parameters(path)
         names = {"span0": "baseline.wing_span", "area0": "baseline.wing_area", "taper": "baseline.wing_taper_ratio",
                  "spar_fraction": "baseline.spar_chord_fraction", "t_over_c": "baseline.thickness_to_chord",
@@ -157,6 +254,13 @@ class MDOConfig:
         return isa(self.altitude)
 
     def bounds(self) -> dict:
+        """The bounds of the design variables.
+
+        Returns
+        -------
+        dict
+            ``span`` (m), ``chord_scale``, ``twist_cp`` (deg), ``thickness_cp`` (m): (min, max) each; ``n_twist_free``.
+        """
         n_tw = self.n_twist_cp - 1
         return {"span": (self.span_min, self.span_max), "chord_scale": (self.chord_scale_min, self.chord_scale_max),
                 "twist_cp": (self.twist_min, self.twist_max), "thickness_cp": (self.thickness_min, self.thickness_max),
@@ -166,7 +270,19 @@ class MDOConfig:
 @dataclass
 class WingDesign:
     """The design variables: span [m], chord multiplier [-], twist control points tip -> root [deg] (root entry
-    held at 0 by the optimiser), spar wall control points tip -> root [m]."""
+    held at 0 by the optimiser), spar wall control points tip -> root [m].
+
+    Attributes
+    ----------
+    span : float
+        Span, m.
+    chord_scale : float
+        Chord multiplier of the baseline planform.
+    twist_cp : numpy.ndarray
+        Twist control points, tip -> root, deg.
+    thickness_cp : numpy.ndarray
+        Spar wall control points, tip -> root, m.
+    """
 
     span: float
     chord_scale: float
@@ -174,19 +290,67 @@ class WingDesign:
     thickness_cp: np.ndarray
 
     def area(self, cfg: MDOConfig) -> float:
+        """Wing area of the design.
+
+        Parameters
+        ----------
+        cfg : MDOConfig
+            The settings.
+
+        Returns
+        -------
+        float
+            area0 chord_scale span / span0, m^2.
+        """
         return cfg.area0 * self.chord_scale * self.span / cfg.span0
 
     def aspect_ratio(self, cfg: MDOConfig) -> float:
+        """Aspect ratio of the design.
+
+        Parameters
+        ----------
+        cfg : MDOConfig
+            The settings.
+
+        Returns
+        -------
+        float
+            span^2 / area.
+        """
         return self.span ** 2 / self.area(cfg)
 
 
 def baseline_design(cfg: MDOConfig) -> WingDesign:
-    """The slide-65 wing with an untwisted uniform spar wall (the optimiser's starting point)."""
+    """The slide-65 wing with an untwisted uniform spar wall (the optimiser's starting point).
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The settings.
+
+    Returns
+    -------
+    WingDesign
+        Baseline span, chord scale 1, zero twist, the initial wall.
+    """
     return WingDesign(cfg.span0, 1.0, np.zeros(cfg.n_twist_cp), np.full(cfg.n_thickness_cp, cfg.initial_thickness))
 
 
 def check_design(cfg: MDOConfig, design: WingDesign) -> None:
-    """Raise MDOError naming any design variable that is outside its bounds or has the wrong size."""
+    """Raise MDOError naming any design variable that is outside its bounds or has the wrong size.
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The settings.
+    design : WingDesign
+        The design.
+
+    Raises
+    ------
+    MDOError
+        For the wrong number of control points, a non-finite variable or one outside its bounds.
+    """
     tw, th = np.asarray(design.twist_cp, float), np.asarray(design.thickness_cp, float)
     if tw.shape != (cfg.n_twist_cp,) or th.shape != (cfg.n_thickness_cp,):
         raise MDOError(f"design has {tw.size} twist and {th.size} thickness control points; the settings ask for "
@@ -208,7 +372,20 @@ def check_design(cfg: MDOConfig, design: WingDesign) -> None:
 # hand formulas (the checks and the gust load)
 # --------------------------------------------------------------------------------------------------------------
 def helmbold_lift_slope(aspect_ratio, section_slope: float = 2 * np.pi):
-    """Helmbold's finite-wing lift slope a = a0 A / (sqrt(1 + (a0 / (pi A))^2) + a0 / (pi A)) (unswept)."""
+    """Helmbold's finite-wing lift slope a = a0 A / (sqrt(1 + (a0 / (pi A))^2) + a0 / (pi A)) (unswept).
+
+    Parameters
+    ----------
+    aspect_ratio : float or array_like
+        Aspect ratio A.
+    section_slope : float, optional
+        Airfoil lift slope a0, 1/rad. Default 2 pi.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Wing lift slope, 1/rad.
+    """
     k = section_slope / (np.pi * aspect_ratio)
     return section_slope / (np.sqrt(1 + k ** 2) + k)
 
@@ -218,6 +395,26 @@ def pratt_gust_load_factor(wing_loading, mean_chord, lift_slope, rho, speed, gus
 
     Delta n = K_g rho_0 U_de V_e a / (2 W/S), K_g = 0.88 mu / (5.3 + mu), mu = 2 (W/S) / (rho c a g); U_de is an
     equivalent (EAS) gust velocity, V_e = V sqrt(rho / rho_0).
+
+    Parameters
+    ----------
+    wing_loading : float
+        W/S, N/m^2.
+    mean_chord : float
+        Mean geometric chord, m.
+    lift_slope : float
+        Wing lift slope, 1/rad.
+    rho : float
+        Air density, kg/m^3.
+    speed : float
+        True airspeed, m/s.
+    gust_velocity : float
+        Equivalent gust velocity U_de, m/s.
+
+    Returns
+    -------
+    float
+        Delta n.
     """
     mu = 2 * wing_loading / (rho * mean_chord * lift_slope * G0)
     kg = 0.88 * mu / (5.3 + mu)
@@ -226,7 +423,20 @@ def pratt_gust_load_factor(wing_loading, mean_chord, lift_slope, rho, speed, gus
 
 
 def alleviated_load_factor(n, reduction):
-    """n_eff = 1 + (1 - r)(n - 1): the controller removes the fraction r of the load above 1 g."""
+    """n_eff = 1 + (1 - r)(n - 1): the controller removes the fraction r of the load above 1 g.
+
+    Parameters
+    ----------
+    n : float
+        Load factor without the controller.
+    reduction : float
+        Fraction r removed, in [0, 1).
+
+    Returns
+    -------
+    float
+        n_eff.
+    """
     return 1.0 + (1.0 - reduction) * (n - 1.0)
 
 
@@ -314,13 +524,32 @@ def _logging_slsqp(**options):
 
 @dataclass
 class WingProblem:
-    """The OpenMDAO problem and its settings (build with :func:`build_problem`)."""
+    """The OpenMDAO problem and its settings (build with :func:`build_problem`).
+
+    Attributes
+    ----------
+    cfg : MDOConfig
+        The settings.
+    prob : openmdao.api.Problem
+        The problem (three aerostructural points).
+    surface : dict
+        OpenAeroStruct's surface dictionary.
+    """
 
     cfg: MDOConfig
     prob: object
     surface: dict
 
     def set_design(self, design: WingDesign, alphas=(6.0, 15.0, 12.0)) -> None:
+        """Set the design variables and the points' starting angles of attack.
+
+        Parameters
+        ----------
+        design : WingDesign
+            The design (checked against the bounds).
+        alphas : tuple of float, optional
+            Starting angles of attack of cruise, manoeuvre and gust, deg.
+        """
         check_design(self.cfg, design)
         p = self.prob
         p.set_val("wing.geometry.span", design.span, units="m")
@@ -331,6 +560,13 @@ class WingProblem:
             p.set_val(f"alpha_{name}", a, units="deg")
 
     def design(self) -> WingDesign:
+        """The design variables as the problem holds them.
+
+        Returns
+        -------
+        WingDesign
+            A copy.
+        """
         p = self.prob
         return WingDesign(float(p.get_val("wing.geometry.span", units="m")[0]), float(p.get_val("wing.geometry.chord_cp")[0]),
                           p.get_val("wing.twist_cp", units="deg").copy(),
@@ -339,7 +575,20 @@ class WingProblem:
 
 def build_problem(cfg: MDOConfig, *, driver: bool = True) -> WingProblem:
     """Three aerostructural points (cruise, manoeuvre, gust) on one wing geometry; optimiser set up if `driver`
-    (SLSQP logging every evaluation in memory: no recorder file is written)."""
+    (SLSQP logging every evaluation in memory: no recorder file is written).
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The settings.
+    driver : bool, optional
+        Set up the optimiser and its objective and constraints. Default True.
+
+    Returns
+    -------
+    WingProblem
+        The problem, set up.
+    """
     om = _om()
     from openaerostruct.integration.aerostruct_groups import AerostructGeometry, AerostructPoint
 
@@ -451,7 +700,31 @@ def build_problem(cfg: MDOConfig, *, driver: bool = True) -> WingProblem:
 # --------------------------------------------------------------------------------------------------------------
 @dataclass
 class PointState:
-    """One aerostructural point at its converged state."""
+    """One aerostructural point at its converged state.
+
+    Attributes
+    ----------
+    name : str
+        ``"cruise"``, ``"maneuver"`` or ``"gust"``.
+    load_factor : float
+        Its load factor.
+    alpha_deg : float
+        Angle of attack, deg.
+    CL : float
+        Lift coefficient.
+    lift_equals_weight : float
+        OpenAeroStruct's L/(n W) - 1.
+    failure : float
+        KS(sigma / sigma_allow) - 1 (<= 0 when the spar holds).
+    vonmises : numpy.ndarray
+        Largest von Mises stress of each element's two ends, Pa, tip -> root.
+    tip_deflection : float
+        Vertical tip deflection, m.
+    coupled_residual : float
+        Norm of the coupled group's residuals after the solve.
+    nlbgs_iterations : int
+        Iterations of the coupled (Gauss-Seidel) solver.
+    """
 
     name: str
     load_factor: float
@@ -467,7 +740,51 @@ class PointState:
 
 @dataclass
 class WingState:
-    """A design and its analysis: the slide-74 quantities and the distributions of slides 75-76."""
+    """A design and its analysis: the slide-74 quantities and the distributions of slides 75-76.
+
+    Attributes
+    ----------
+    design : WingDesign
+        The design.
+    S_ref : float
+        Deformed projected area of the coefficients, m^2.
+    S_planform : float
+        Planform area, m^2.
+    aspect_ratio : float
+        Aspect ratio.
+    CL : float
+        Cruise lift coefficient.
+    CD_total : float
+        Cruise drag coefficient, the rest of the aircraft included.
+    lift_to_drag : float
+        Cruise L/D.
+    endurance_factor : float
+        CL^1.5 / CD.
+    power : float
+        Power required at cruise, W.
+    spar_mass : float
+        Spar mass, kg.
+    wing_mass : float
+        Wing mass, kg.
+    total_mass : float
+        Aircraft mass, kg.
+    n_gust : float
+        Pratt gust load factor without the controller.
+    sigma_allow : float
+        Allowable stress, Pa.
+    points : dict of str to PointState
+        The three points.
+    y_elements : numpy.ndarray
+        Element centres, root (0) -> tip, m.
+    thickness : numpy.ndarray
+        Wall per element, root -> tip, m.
+    radius : numpy.ndarray
+        Tube radius per element, m.
+    y_nodes : numpy.ndarray
+        Mesh nodes, root -> tip, m.
+    twist : numpy.ndarray
+        Twist at the mesh nodes, root -> tip, deg.
+    """
 
     design: WingDesign
     S_ref: float                # deformed projected area used for the coefficients [m^2]
@@ -491,6 +808,18 @@ class WingState:
     twist: np.ndarray           # twist at the mesh nodes, root -> tip [deg]
 
     def point(self, name: str) -> PointState:
+        """One of the three points.
+
+        Parameters
+        ----------
+        name : str
+            ``"cruise"``, ``"maneuver"`` or ``"gust"``.
+
+        Returns
+        -------
+        PointState
+            Its state.
+        """
         return self.points[name]
 
 
@@ -501,7 +830,18 @@ def _coupled_residual(prob, pt: str) -> tuple[float, int]:
 
 
 def collect_state(wp: WingProblem) -> WingState:
-    """Read every quantity of interest from a converged problem."""
+    """Read every quantity of interest from a converged problem.
+
+    Parameters
+    ----------
+    wp : WingProblem
+        A problem whose points are converged (and trimmed).
+
+    Returns
+    -------
+    WingState
+        The design's quantities.
+    """
     p, cfg = wp.prob, wp.cfg
     design = wp.design()
     points = {}
@@ -554,7 +894,27 @@ def _run_model(wp: WingProblem) -> None:
 
 
 def trim_alphas(wp: WingProblem, tol: float = 1e-10, max_iter: int = 30) -> np.ndarray:
-    """Set each point's angle of attack so that lift = n W (secant iteration on OpenAeroStruct's L_equals_W)."""
+    """Set each point's angle of attack so that lift = n W (secant iteration on OpenAeroStruct's L_equals_W).
+
+    Parameters
+    ----------
+    wp : WingProblem
+        The problem.
+    tol : float, optional
+        Tolerance on |L/(n W) - 1|. Default 1e-10.
+    max_iter : int, optional
+        Secant iterations per point. Default 30.
+
+    Returns
+    -------
+    numpy.ndarray
+        The trimmed angles of attack, deg, in the order of the points.
+
+    Raises
+    ------
+    MDOError
+        If a point's trim does not converge.
+    """
     p = wp.prob
     alphas = []
     for name in POINTS:
@@ -576,7 +936,20 @@ def trim_alphas(wp: WingProblem, tol: float = 1e-10, max_iter: int = 30) -> np.n
 
 
 def analyse(cfg: MDOConfig, design: WingDesign | None = None) -> WingState:
-    """Trimmed aerostructural analysis of one design at the three points (the MDA of slide 73)."""
+    """Trimmed aerostructural analysis of one design at the three points (the MDA of slide 73).
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The settings.
+    design : WingDesign, optional
+        The design; default the baseline.
+
+    Returns
+    -------
+    WingState
+        The analysis.
+    """
     wp = build_problem(cfg, driver=False)
     wp.set_design(design or baseline_design(cfg))
     trim_alphas(wp)
@@ -588,7 +961,37 @@ def analyse(cfg: MDOConfig, design: WingDesign | None = None) -> WingState:
 # --------------------------------------------------------------------------------------------------------------
 @dataclass
 class OptimizationResult:
-    """An SLSQP optimum with its history and first-order optimality check."""
+    """An SLSQP optimum with its history and first-order optimality check.
+
+    Attributes
+    ----------
+    state : WingState
+        The optimum.
+    start : WingState
+        The starting design's analysis.
+    history : dict
+        Arrays per evaluation: objective, power, endurance factor, largest constraint violation, ...
+    kkt_residual : float
+        |grad f + J_active' lambda| / |grad f| at the optimum (scaled).
+    multipliers : dict
+        Least-squares Lagrange multipliers of the active constraints.
+    max_violation : float
+        Largest scaled constraint violation at the optimum.
+    active : list of str
+        The active constraints and bounds.
+    iterations : int
+        SLSQP iterations (-1 when not reported).
+    n_evaluations : int
+        Number of model evaluations.
+    success : bool
+        Whether SLSQP reported success.
+    message : str
+        SLSQP's message.
+    reduction : float
+        The load-alleviation reduction of the settings.
+    extra : dict
+        Further details.
+    """
 
     state: WingState
     start: WingState
@@ -684,6 +1087,27 @@ def optimise(cfg: MDOConfig, start: WingDesign | None = None, *, feasibility_tol
 
     Raises MDOError for a start outside the bounds or whose analysis fails, and MDOInfeasibleError when the
     optimiser ends at a design that violates a constraint by more than `feasibility_tol` (scaled).
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The settings.
+    start : WingDesign, optional
+        The starting design; default the baseline.
+    feasibility_tol : float, optional
+        Largest scaled constraint violation accepted. Default 1e-5.
+
+    Returns
+    -------
+    OptimizationResult
+        The optimum, its history and optimality check.
+
+    Raises
+    ------
+    MDOError
+        For a start outside the bounds or an analysis that fails during the optimisation.
+    MDOInfeasibleError
+        For an end point that violates a constraint by more than `feasibility_tol`.
     """
     om = _om()
     start = start or baseline_design(cfg)
@@ -745,6 +1169,22 @@ def wing_lift_slope(cfg: MDOConfig, design: WingDesign | None = None, *, rigid: 
 
     `rigid=True` multiplies E and G by 1e6 (the vortex-lattice wing alone); `rigid=False` gives the elastic slope
     (the spar at 45 % chord lies behind the aerodynamic centre: lift twists the unswept wing nose-up and raises it).
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The settings.
+    design : WingDesign, optional
+        The design; default the baseline.
+    rigid : bool, optional
+        Stiffen the spar by 1e6 (default True).
+    d_alpha_deg : float, optional
+        Angle-of-attack step of the difference, deg. Default 1.
+
+    Returns
+    -------
+    float
+        The lift slope, 1/rad.
     """
     from dataclasses import replace
 
@@ -761,7 +1201,25 @@ def wing_lift_slope(cfg: MDOConfig, design: WingDesign | None = None, *, rigid: 
 
 @dataclass
 class SparCheck:
-    """Tip deflection and rotation of OpenAeroStruct's tube spar under a tip load, with Euler-Bernoulli theory."""
+    """Tip deflection and rotation of OpenAeroStruct's tube spar under a tip load, with Euler-Bernoulli theory.
+
+    Attributes
+    ----------
+    tip_load : float
+        Tip load P, N.
+    length : float
+        Semispan L, m.
+    EI : float
+        Bending stiffness, N m^2.
+    deflection_oas : float
+        Tip deflection by OpenAeroStruct, m.
+    deflection_theory : float
+        P L^3 / (3 E I), m.
+    rotation_oas : float
+        Tip rotation by OpenAeroStruct, rad.
+    rotation_theory : float
+        P L^2 / (2 E I), rad.
+    """
 
     tip_load: float
     length: float
@@ -776,6 +1234,20 @@ def spar_tip_deflection(cfg: MDOConfig, tip_load: float = 1.0e4, wall: float = 0
     """A uniform tube (rectangular baseline planform, constant wall) clamped at the root, loaded at the tip.
 
     Beam theory: w = P L^3 / (3 E I), theta = P L^2 / (2 E I), I = pi/4 (r_o^4 - r_i^4) (cubic elements: exact).
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The settings.
+    tip_load : float, optional
+        Tip load, N. Default 1e4.
+    wall : float, optional
+        Tube wall, m. Default 0.02.
+
+    Returns
+    -------
+    SparCheck
+        Both deflections and rotations.
     """
     om = _om()
     from openaerostruct.structures.struct_groups import SpatialBeamAlone
