@@ -15,7 +15,8 @@ are documented by hand and not checked here.)
 The check reads sections the way numpydoc does: a title line followed by a line of dashes, then entries
 ``name : type`` (or ``a, b : type``) at the section's indentation. It is parametrized by module, so a failure
 names the module and every offending function. Private names (leading underscore) and private modules are not
-checked. Extend ``COVERED_PACKAGES`` as more of the library is documented.
+checked. ``COVERED_PACKAGES`` is the whole library; a module not yet documented to this standard would be
+listed in ``PENDING_MODULES`` with its reason (none is).
 """
 from __future__ import annotations
 
@@ -29,26 +30,8 @@ import textwrap
 
 import pytest
 
-#: packages (or single modules) whose every public module is checked
-COVERED_PACKAGES: tuple[str, ...] = (
-    "aselib.datafile",
-    "aselib.pipeline",
-    "aselib.dynamics",
-    "aselib.structures",
-    "aselib.aero",
-    "aselib.control",
-    "aselib.aircraft.transport",
-    "aselib.aircraft.section",
-    # single modules of packages not yet documented as a whole
-    "aselib.aircraft.hale.data",
-    "aselib.aircraft.hale.loads",
-    "aselib.aircraft.hale.mdo_flight",
-    "aselib.aircraft.bwb.analysis",
-    "aselib.aircraft.bwb.simulation",
-    "aselib.aircraft.bwb.thesis_cases",
-    "aselib.aircraft.bwb.variants",
-    "aselib.aircraft.bwb.whole_aircraft",
-)
+#: packages (or single modules) whose every public module is checked: the whole library
+COVERED_PACKAGES: tuple[str, ...] = ("aselib",)
 #: modules inside a covered package that are not yet documented to this standard, each with the reason
 PENDING_MODULES: dict[str, str] = {}
 

@@ -64,7 +64,23 @@ def _project(J, W):
 def load_model_data(path) -> dict:
     """The aircraft model file (YAML, the StrainBeam format plus `aero` surfaces) as a dict, read once through
     aselib.datafile.read_yaml; the builders (from_dict, aselib.aircraft.bwb.variants.ModelSettings.build) take it
-    from here. Raises ModelFileError naming the problem."""
+    from here. Raises ModelFileError naming the problem.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The YAML model file.
+
+    Returns
+    -------
+    dict
+        The parsed file.
+
+    Raises
+    ------
+    ModelFileError
+        If the file is missing or unreadable.
+    """
     try:
         return read_yaml(path)
     except DataFileError as exc:
@@ -81,7 +97,31 @@ class ModelFileError(ValueError):
 
 @dataclass
 class FlexibleTrim:
-    """Level-flight trim: body angle (= angle of attack, level flight), thrust (whole aircraft), elevon, strains."""
+    """Level-flight trim: body angle (= angle of attack, level flight), thrust (whole aircraft), elevon, strains.
+
+    Attributes
+    ----------
+    speed : float
+        Flight speed, m/s.
+    altitude : float
+        Altitude, m.
+    theta : float
+        Pitch angle (= angle of attack in level flight), rad.
+    thrust : float
+        Thrust of the whole aircraft, N.
+    controls : numpy.ndarray
+        Deflection of each control surface, rad (one collective value).
+    eps : numpy.ndarray
+        The full strain vector.
+    x : numpy.ndarray, shape (nx,)
+        The state at trim.
+    u : numpy.ndarray, shape (nu,)
+        The inputs at trim: controls, then the model's thrust share (N).
+    residual_norm : float
+        |generalised force residual| at the solution (N, N m).
+    iterations : int
+        Newton iterations.
+    """
 
     speed: float
     altitude: float
@@ -97,7 +137,23 @@ class FlexibleTrim:
 
 @dataclass
 class LinearModel:
-    """x_dot = A x + B u + Bw w_g + Bwd w_g_dot about a trim; u = (controls, half-model thrust); w_g per strip."""
+    """x_dot = A x + B u + Bw w_g + Bwd w_g_dot about a trim; u = (controls, half-model thrust); w_g per strip.
+
+    Attributes
+    ----------
+    A : numpy.ndarray, shape (nx, nx)
+        State matrix.
+    B : numpy.ndarray, shape (nx, nu)
+        Input matrix (controls, then the thrust share).
+    Bw : numpy.ndarray, shape (nx, n_strips)
+        Gust-velocity input matrix, per strip.
+    Bwd : numpy.ndarray, shape (nx, n_strips)
+        Gust-rate input matrix, per strip.
+    trim : FlexibleTrim
+        The trim linearised about.
+    index : dict
+        State slices (or indices) by name: ``q``, ``qd``, ``beta``, attitude states, ``lam``.
+    """
 
     A: np.ndarray
     B: np.ndarray
@@ -107,11 +163,27 @@ class LinearModel:
     index: dict = field(default_factory=dict)     # state slices by name
 
     def eigenvalues(self) -> np.ndarray:
+        """Eigenvalues of A.
+
+        Returns
+        -------
+        numpy.ndarray of complex
+            The eigenvalues, 1/s.
+        """
         return linalg.eigvals(self.A)
 
 
 @dataclass
 class FreeFreeModes:
+    """Natural frequencies of the free-free aircraft in vacuo (:meth:`FlexibleAircraftBase.free_free_modes`).
+
+    Attributes
+    ----------
+    frequencies : numpy.ndarray
+        rad/s, ascending, the rigid-body modes first (~0).
+    n_rigid : int
+        Number of zero frequencies (rigid-body modes).
+    """
     frequencies: np.ndarray      # rad/s, ascending, rigid-body modes first (~0)
     n_rigid: int
 
@@ -122,7 +194,25 @@ class FlexibleAircraftBase:
     (aselib.aircraft.bwb.whole_aircraft.FlexibleAircraft6DOF). A subclass fixes which twist components of B are free
     (`rigid_components`: indices into (v_x, v_y, v_z, w_x, w_y, w_z)), the attitude states that follow them
     (`kinematic_states`: name -> size), how they give the rotation of B (`body_rotation`) and how they move
-    (`kinematic_rates`), and the level-flight state (`state`)."""
+    (`kinematic_rates`), and the level-flight state (`state`).
+
+    Parameters
+    ----------
+    beam : aselib.structures.strain_beam.StrainBeam
+        The strain-based beam, root clamped to B.
+    aero : aselib.aero.strip.StripAerodynamics
+        The strips with Peters inflow.
+    altitude : float
+        Altitude of the (constant) air density, m.
+    rigid_extension : bool, optional
+        Hold the extension strains at their initial values (default True).
+    gravity : float, optional
+        Gravitational acceleration, m/s^2. Default g0.
+    root_moment_element : tuple of (str, int), optional
+        Member and element whose flat bending moment is the root-moment output. Default the first wing element.
+    tip : tuple of (str, int), optional
+        Member and node of the tip-displacement output; default the last node of the last member.
+    """
 
     rigid_components: tuple = ()
     kinematic_states: tuple = ()
@@ -172,7 +262,30 @@ class FlexibleAircraftBase:
                   factor_sections=("wing",), stiffness_damping: float | None = None, **kwargs) -> "SymmetricFlexibleAircraft":
         """Load the half-aircraft file (load_model_data); multiply EI_flat of `factor_sections` by
         flat_bending_factor (the thesis's 'larger flat bending rigidity in the wings'). Raises ModelFileError naming
-        the problem."""
+        the problem.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            The model file.
+        altitude : float
+            Altitude, m.
+        n_inflow : int, optional
+            Peters inflow states per strip. Default 4.
+        flat_bending_factor : float, optional
+            Factor on EI_flat of `factor_sections`. Default 1.
+        factor_sections : tuple of str, optional
+            Sections the factor applies to. Default the wing.
+        stiffness_damping : float, optional
+            Stiffness-proportional damping, s, replacing the file's.
+        **kwargs
+            Passed to the constructor.
+
+        Returns
+        -------
+        FlexibleAircraftBase
+            The model (of the class it is called on).
+        """
         return cls.from_dict(load_model_data(path), altitude, n_inflow, flat_bending_factor, factor_sections,
                              source=str(path), stiffness_damping=stiffness_damping, **kwargs)
 
@@ -180,7 +293,39 @@ class FlexibleAircraftBase:
     def from_dict(cls, data: dict, altitude: float, n_inflow: int = 4, flat_bending_factor: float = 1.0,
                   factor_sections=("wing",), source: str = "model data", stiffness_damping: float | None = None,
                   **kwargs):
-        """As from_yaml, from a dict; stiffness_damping (s) replaces the file's stiffness-proportional damping."""
+        """As from_yaml, from a dict; stiffness_damping (s) replaces the file's stiffness-proportional damping.
+
+        Parameters
+        ----------
+        data : dict
+            The model file's content (copied, not modified).
+        altitude : float
+            Altitude, m.
+        n_inflow : int, optional
+            Peters inflow states per strip. Default 4.
+        flat_bending_factor : float, optional
+            Factor on EI_flat of `factor_sections`; positive. Default 1.
+        factor_sections : tuple of str, optional
+            Sections the factor applies to. Default the wing.
+        source : str, optional
+            Where the data come from, for messages.
+        stiffness_damping : float, optional
+            Stiffness-proportional damping, s, replacing the file's.
+        **kwargs
+            Passed to the constructor.
+
+        Returns
+        -------
+        FlexibleAircraftBase
+            The model.
+
+        Raises
+        ------
+        ValueError
+            For a non-positive `flat_bending_factor`.
+        ModelFileError
+            For a model without sections, a factor section missing, or a malformed model.
+        """
         if not (np.isfinite(flat_bending_factor) and flat_bending_factor > 0):
             raise ValueError(f"flat_bending_factor must be positive, got {flat_bending_factor}")
         data = copy.deepcopy(data)
@@ -205,6 +350,18 @@ class FlexibleAircraftBase:
 
     # -- nonlinear dynamics -------------------------------------------------------------------------------------
     def full_strains(self, q):
+        """The full strain vector(s) from the free strains (the held extension strains at their initial values).
+
+        Parameters
+        ----------
+        q : array_like, shape (..., nf)
+            Free strains.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., n_strains)
+            Full strains.
+        """
         q = np.asarray(q)
         eps = np.broadcast_to(self.beam.eps0, q.shape[:-1] + (self.beam.n_strains,)).astype(q.dtype)
         eps[..., self.free] = q
@@ -217,34 +374,129 @@ class FlexibleAircraftBase:
         return kin.H, kin.J
 
     def body_rotation(self, x):
-        """Rotation matrices (B, 3, 3) of B in the inertial frame (z up) for a batch of states."""
+        """Rotation matrices (B, 3, 3) of B in the inertial frame (z up) for a batch of states.
+
+        Parameters
+        ----------
+        x : numpy.ndarray, shape (B, nx)
+            States.
+
+        Raises
+        ------
+        NotImplementedError
+            In the base class; each model defines it.
+        """
         raise NotImplementedError
 
     def kinematic_rates(self, x, beta, R):
-        """Time derivatives (B, n) of the attitude and position states."""
+        """Time derivatives (B, n) of the attitude and position states.
+
+        Parameters
+        ----------
+        x : numpy.ndarray, shape (B, nx)
+            States.
+        beta : numpy.ndarray, shape (B, nrb)
+            Free twist components of B.
+        R : numpy.ndarray, shape (B, 3, 3)
+            Rotation of B (:meth:`body_rotation`).
+
+        Raises
+        ------
+        NotImplementedError
+            In the base class; each model defines it.
+        """
         raise NotImplementedError
 
     def state(self, q, theta, speed, h=None):
-        """Level-flight state: strains q, pitch theta, inertial velocity `speed` horizontal, zero rates."""
+        """Level-flight state: strains q, pitch theta, inertial velocity `speed` horizontal, zero rates.
+
+        Parameters
+        ----------
+        q : array_like, shape (nf,)
+            Free strains.
+        theta : float
+            Pitch angle, rad.
+        speed : float
+            Horizontal inertial speed, m/s.
+        h : float, optional
+            Altitude, m; default the model's.
+
+        Raises
+        ------
+        NotImplementedError
+            In the base class; each model defines it.
+        """
         raise NotImplementedError
 
     def pitch(self, X) -> np.ndarray:
-        """Pitch angle (rad) of a batch of states (B, nx): elevation of the forward axis y_B (within +-90 deg)."""
+        """Pitch angle (rad) of a batch of states (B, nx): elevation of the forward axis y_B (within +-90 deg).
+
+        Parameters
+        ----------
+        X : array_like, shape (B, nx) or (nx,)
+            States.
+
+        Returns
+        -------
+        numpy.ndarray, shape (B,)
+            Pitch angles, rad.
+        """
         return np.arcsin(np.clip(self.body_rotation(np.atleast_2d(X))[:, 2, 1].real, -1.0, 1.0))
 
     def altitude_of(self, X) -> np.ndarray:
-        """Altitude (m) of the origin of B for a batch of states (B, nx)."""
+        """Altitude (m) of the origin of B for a batch of states (B, nx).
+
+        Parameters
+        ----------
+        X : array_like, shape (B, nx) or (nx,)
+            States.
+
+        Raises
+        ------
+        NotImplementedError
+            In the base class; each model defines it.
+        """
         raise NotImplementedError
 
     def attitude_rows(self, trim: FlexibleTrim) -> tuple[np.ndarray, np.ndarray]:
-        """Rows of C (nx,) giving the plunge (m) and pitch (rad) deviations from the states, about `trim`."""
+        """Rows of C (nx,) giving the plunge (m) and pitch (rad) deviations from the states, about `trim`.
+
+        Parameters
+        ----------
+        trim : FlexibleTrim
+            The trim.
+
+        Raises
+        ------
+        NotImplementedError
+            In the base class; each model defines it.
+        """
         raise NotImplementedError
 
     def evaluate(self, x, u, wg=None, wgd=None):
         """The nonlinear model for a batch of states x (B, nx), inputs u (controls, thrust share), gust w_g and
         dw_g/dt per strip; complex-safe. Returns x_dot (B, nx) and the generalised force Q (B, nf + nrb) on the
         strains and on the free twist components of B that the accelerations balance (Mtot zeta_dot = Q; zero at
-        trim)."""
+        trim).
+
+        Parameters
+        ----------
+        x : array_like, shape (B, nx)
+            States.
+        u : array_like, shape (nu,) or (B, nu)
+            Inputs: control deflections (rad), then the thrust share (N).
+        wg : array_like, shape (n_strips,) or (B, n_strips), optional
+            Gust velocity per strip, m/s; zero by default.
+        wgd : array_like, optional
+            Its rate per strip, m/s^2; zero by default.
+
+        Returns
+        -------
+        xdot : numpy.ndarray, shape (B, nx)
+            State derivatives.
+        Q : numpy.ndarray, shape (B, nf + nrb)
+            Generalised forces.
+        """
         x = np.atleast_2d(x)
         Bn = x.shape[0]
         nf, ns, N, aero = self.nf, self.ns, self.N, self.aero
@@ -322,10 +574,34 @@ class FlexibleAircraftBase:
         return xdot, Q
 
     def flap_columns(self):
+        """Columns of the inputs that are control surfaces (the thrust is the last input).
+
+        Returns
+        -------
+        numpy.ndarray of int
+            ``0 .. n_controls - 1``.
+        """
         return np.arange(self.nc)
 
     def rhs(self, x, u, wg=None, wgd=None):
-        """x_dot of the nonlinear model for one state (nx,)."""
+        """x_dot of the nonlinear model for one state (nx,).
+
+        Parameters
+        ----------
+        x : array_like, shape (nx,)
+            State.
+        u : array_like, shape (nu,)
+            Inputs.
+        wg : array_like, shape (n_strips,), optional
+            Gust velocity per strip, m/s.
+        wgd : array_like, shape (n_strips,), optional
+            Its rate, m/s^2.
+
+        Returns
+        -------
+        numpy.ndarray, shape (nx,)
+            x_dot.
+        """
         return self.evaluate(np.asarray(x)[None], u, wg, wgd)[0][0]
 
     # -- trim ---------------------------------------------------------------------------------------------------
@@ -335,7 +611,36 @@ class FlexibleAircraftBase:
         equations: zero generalised force on strains and on v_y, v_z, w_x of B (in a whole-aircraft model the
         lateral ones vanish by symmetry). Exact (complex-step) Jacobian,
         backtracking. Raises TrimError when Newton fails or the solution needs a body angle, elevon or thrust
-        outside physical limits (|theta| <= theta_limit, |delta| <= control_limit, thrust >= 0)."""
+        outside physical limits (|theta| <= theta_limit, |delta| <= control_limit, thrust >= 0).
+
+        Parameters
+        ----------
+        speed : float
+            Flight speed, m/s; positive.
+        start : FlexibleTrim, optional
+            Starting point (a nearby trim).
+        tol : float, optional
+            Tolerance on the scaled residual. Default 1e-8.
+        max_iter : int, optional
+            Newton iterations. Default 40.
+        theta_limit_deg : float, optional
+            Largest |pitch| accepted, deg. Default 25.
+        control_limit_deg : float, optional
+            Largest |elevon| accepted, deg. Default 30.
+
+        Returns
+        -------
+        FlexibleTrim
+            The trim.
+
+        Raises
+        ------
+        ValueError
+            For a non-positive speed.
+        TrimError
+            For a model without control surface, a singular Jacobian, no convergence, or a solution beyond the limits
+            (the message names the limit argument to raise).
+        """
         speed = float(speed)
         if not (np.isfinite(speed) and speed > 0):
             raise ValueError(f"speed must be positive, got {speed}")
@@ -403,7 +708,24 @@ class FlexibleAircraftBase:
     def jacobians(self, x, u, chunk: int = 64, gust: bool = True):
         """(A, B, Bw, Bwd) = d x_dot / d (x, u, w_g, w_g_dot) at (x, u, 0, 0) by complex step (exact). With
         gust=False only A and B are computed (Bw, Bwd returned as None): the refresh of the nonlinear simulation's
-        iteration matrix."""
+        iteration matrix.
+
+        Parameters
+        ----------
+        x : array_like, shape (nx,)
+            State.
+        u : array_like, shape (nu,)
+            Inputs.
+        chunk : int, optional
+            Columns evaluated per batch. Default 64.
+        gust : bool, optional
+            Compute Bw and Bwd too. Default True.
+
+        Returns
+        -------
+        A, B, Bw, Bwd : numpy.ndarray
+            The Jacobians (Bw, Bwd None without `gust`).
+        """
         x = np.asarray(x, float)
         u = np.asarray(u, float)
         ns = self.ns
@@ -425,13 +747,38 @@ class FlexibleAircraftBase:
         return D[:, :a], D[:, a:b], D[:, b:b + ns], D[:, b + ns:]
 
     def linearize(self, trim: FlexibleTrim) -> LinearModel:
+        """The linear model about a trim (exact complex-step Jacobians, thesis eq. 2.15-2.22).
+
+        Parameters
+        ----------
+        trim : FlexibleTrim
+            The trim.
+
+        Returns
+        -------
+        LinearModel
+            A, B, Bw, Bwd and the state index.
+        """
         A, B, Bw, Bwd = self.jacobians(trim.x, trim.u)
         return LinearModel(A, B, Bw, Bwd, trim, dict(self.index))
 
     # -- outputs ------------------------------------------------------------------------------------------------
     def output_matrix(self, trim: FlexibleTrim) -> tuple[np.ndarray, list[str]]:
         """Rows of y = C dx: plunge h (m), pitch theta (rad), vertical tip displacement in B (m), wing-root flat
-        bending moment (N m, EI_flat k_y of the first wing element)."""
+        bending moment (N m, EI_flat k_y of the first wing element).
+
+        Parameters
+        ----------
+        trim : FlexibleTrim
+            The trim.
+
+        Returns
+        -------
+        C : numpy.ndarray, shape (4, nx)
+            The output rows.
+        names : list of str
+            ``plunge``, ``pitch``, ``tip_displacement``, ``root_moment``.
+        """
         names = ["plunge", "pitch", "tip_displacement", "root_moment"]
         C = np.zeros((4, self.nx))
         C[0], C[1] = self.attitude_rows(trim)
@@ -445,15 +792,50 @@ class FlexibleAircraftBase:
         return C, names
 
     def tip_height(self, eps) -> float:
+        """Vertical position of the tip node in B, m, for the strains `eps`.
+
+        Parameters
+        ----------
+        eps : array_like, shape (n_strains,)
+            Full strains.
+
+        Returns
+        -------
+        float
+            The z coordinate in B, m (up positive).
+        """
         return float(self.beam.kinematics(eps, stations=[self.tip_station]).H[0, 2, 3])
 
     def root_moment(self, eps) -> float:
+        """Flat bending moment of the root-moment element, N m: EI_flat times its curvature change.
+
+        Parameters
+        ----------
+        eps : array_like, shape (n_strains,)
+            Full strains.
+
+        Returns
+        -------
+        float
+            The moment, N m.
+        """
         return float(self.root_EI * (eps[self.root_moment_strain] - self.beam.eps0[self.root_moment_strain]))
 
     # -- free-free structure ------------------------------------------------------------------------------------
     def structural_mass_matrix(self, eps=None) -> np.ndarray:
         """M(eps) of zeta = (free strain rates, free twist components of B): the structure's and lumped masses'
-        sum_k Jf_k^T M_k Jf_k, without the apparent mass of the air (the kinetic energy is 1/2 zeta^T M zeta)."""
+        sum_k Jf_k^T M_k Jf_k, without the apparent mass of the air (the kinetic energy is 1/2 zeta^T M zeta).
+
+        Parameters
+        ----------
+        eps : array_like, optional
+            Full strains; default the initial ones.
+
+        Returns
+        -------
+        numpy.ndarray, shape (nf + nrb, nf + nrb)
+            The mass matrix.
+        """
         eps = self.beam.eps0 if eps is None else np.asarray(eps)
         _, Jf = self._kin(eps[None])
         s = self._ms
@@ -462,7 +844,18 @@ class FlexibleAircraftBase:
     def free_free_modes(self, n_modes: int = 12) -> FreeFreeModes:
         """Vibration of the free-free aircraft in vacuo about the undeformed state: M(eps0) with the rigid-body
         columns of B, stiffness blockdiag(K, 0): the rigid-body modes come out at zero frequency (three symmetric
-        ones, fore-aft, plunge and pitch, in the half model; six in the whole aircraft)."""
+        ones, fore-aft, plunge and pitch, in the half model; six in the whole aircraft).
+
+        Parameters
+        ----------
+        n_modes : int, optional
+            Frequencies kept. Default 12.
+
+        Returns
+        -------
+        FreeFreeModes
+            Frequencies and the number of rigid-body modes.
+        """
         M = self.structural_mass_matrix()
         K = linalg.block_diag(self._K, np.zeros((self.nrb, self.nrb)))
         w2 = np.sort(linalg.eigh(K, M, eigvals_only=True))
@@ -471,7 +864,13 @@ class FlexibleAircraftBase:
         return FreeFreeModes(freq[:n_modes], n_rigid)
 
     def total_mass(self) -> float:
-        """Mass of the whole aircraft (twice the beam's in the half model)."""
+        """Mass of the whole aircraft (twice the beam's in the half model).
+
+        Returns
+        -------
+        float
+            Mass, kg.
+        """
         return self.mass_factor * self.beam.total_mass()
 
 
@@ -485,6 +884,18 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
     mass_factor = 2.0
 
     def body_rotation(self, x):
+        """Rotation matrices of B in the inertial frame: the pitch rotation about x_B.
+
+        Parameters
+        ----------
+        x : numpy.ndarray, shape (B, nx)
+            States.
+
+        Returns
+        -------
+        numpy.ndarray, shape (B, 3, 3)
+            The rotation matrices.
+        """
         th = x[:, self.index["theta"]]
         c, s = np.cos(th), np.sin(th)
         R = np.zeros((x.shape[0], 3, 3), dtype=np.result_type(th, float))
@@ -494,11 +905,44 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
 
     def kinematic_rates(self, x, beta, R):
         # theta' = w_x; h' = vertical component of the velocity of B (v_x = 0)
+        """theta' = w_x and h' = the vertical inertial velocity of B.
+
+        Parameters
+        ----------
+        x : numpy.ndarray, shape (B, nx)
+            States.
+        beta : numpy.ndarray, shape (B, 3)
+            (v_y, v_z, w_x) of B.
+        R : numpy.ndarray, shape (B, 3, 3)
+            Rotation of B.
+
+        Returns
+        -------
+        numpy.ndarray, shape (B, 2)
+            (theta', h').
+        """
         hdot = R[:, 2, 1] * beta[:, 0] + R[:, 2, 2] * beta[:, 1]
         return np.stack([beta[:, 2], hdot], axis=1)
 
     def state(self, q, theta, speed, h=None):
-        """Level-flight state: strains q, pitch theta, inertial velocity (0, speed, 0) horizontal, zero rates."""
+        """Level-flight state: strains q, pitch theta, inertial velocity (0, speed, 0) horizontal, zero rates.
+
+        Parameters
+        ----------
+        q : array_like, shape (nf,)
+            Free strains.
+        theta : float
+            Pitch angle, rad.
+        speed : float
+            Horizontal inertial speed, m/s.
+        h : float, optional
+            Altitude, m; default the model's.
+
+        Returns
+        -------
+        numpy.ndarray, shape (nx,)
+            The state (body-axis velocity from theta and speed, inflow zero).
+        """
         q = np.asarray(q)
         x = np.zeros(q.shape[:-1] + (self.nx,), dtype=np.result_type(q, theta, float))
         x[..., self.index["q"]] = q
@@ -509,13 +953,50 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
         return x
 
     def pitch(self, X) -> np.ndarray:
+        """Pitch angle (rad) of a batch of states: the theta state.
+
+        Parameters
+        ----------
+        X : array_like, shape (B, nx) or (nx,)
+            States.
+
+        Returns
+        -------
+        numpy.ndarray, shape (B,)
+            Pitch angles, rad.
+        """
         return np.atleast_2d(X)[:, self.index["theta"]]
 
     def altitude_of(self, X) -> np.ndarray:
+        """Altitude (m) of a batch of states: the h state.
+
+        Parameters
+        ----------
+        X : array_like, shape (B, nx) or (nx,)
+            States.
+
+        Returns
+        -------
+        numpy.ndarray, shape (B,)
+            Altitudes, m.
+        """
         return np.atleast_2d(X)[:, self.index["h"]]
 
     def attitude_rows(self, trim: FlexibleTrim) -> tuple[np.ndarray, np.ndarray]:
-        """Rows of C giving plunge (m) and pitch (rad) deviations from the states."""
+        """Rows of C giving plunge (m) and pitch (rad) deviations from the states.
+
+        Parameters
+        ----------
+        trim : FlexibleTrim
+            The trim.
+
+        Returns
+        -------
+        plunge : numpy.ndarray, shape (nx,)
+            Row of the plunge deviation, m.
+        pitch : numpy.ndarray, shape (nx,)
+            Row of the pitch deviation, rad.
+        """
         plunge, pitch = np.zeros(self.nx), np.zeros(self.nx)
         plunge[self.index["h"]] = 1.0
         pitch[self.index["theta"]] = 1.0
@@ -527,6 +1008,19 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
 # ---------------------------------------------------------------------------------------------------------------
 @dataclass
 class RootLocus:
+    """Trims and eigenvalues of the linear model along a speed sweep (:func:`root_locus`).
+
+    Attributes
+    ----------
+    speeds : numpy.ndarray
+        Speeds, m/s.
+    roots : list of numpy.ndarray
+        Eigenvalues at each speed, 1/s.
+    trims : list of FlexibleTrim
+        Trim at each speed.
+    growth : numpy.ndarray
+        Largest real part of the oscillatory roots (|imag| > min_frequency), 1/s; -inf where none.
+    """
     speeds: np.ndarray
     roots: list
     trims: list
@@ -534,7 +1028,24 @@ class RootLocus:
 
 
 def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 1.0, trim_start=None) -> RootLocus:
-    """Trim and linearise at each speed (warm-started); eigenvalues; the growth rate of the flexible roots."""
+    """Trim and linearise at each speed (warm-started); eigenvalues; the growth rate of the flexible roots.
+
+    Parameters
+    ----------
+    model : SymmetricFlexibleAircraft
+        The aircraft.
+    speeds : array_like
+        Speeds, m/s (each trim starts from the previous one).
+    min_frequency : float, optional
+        Smallest |imag| (rad/s) of a root counted as oscillatory. Default 1.
+    trim_start : FlexibleTrim, optional
+        Starting point of the first trim.
+
+    Returns
+    -------
+    RootLocus
+        The sweep.
+    """
     speeds = np.asarray(speeds, float)
     roots, trims, growth = [], [], []
     t = trim_start
@@ -551,7 +1062,26 @@ def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 
 def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 1.0,
                              xtol: float = 0.05):
     """First speed of `speeds` (increasing grid) where an oscillatory root (|imag| > min_frequency) has a positive
-    real part, refined by Brent's method on the largest real part; (speed, the frequency there). nan if none."""
+    real part, refined by Brent's method on the largest real part; (speed, the frequency there). nan if none.
+
+    Parameters
+    ----------
+    model : SymmetricFlexibleAircraft
+        The aircraft.
+    speeds : array_like
+        Increasing speed grid, m/s.
+    min_frequency : float, optional
+        Smallest |imag| of an oscillatory root, rad/s. Default 1.
+    xtol : float, optional
+        Speed tolerance of Brent's method, m/s. Default 0.05.
+
+    Returns
+    -------
+    speed : float
+        The instability speed, m/s (nan if none on the grid or already unstable at its first speed).
+    frequency : float
+        |imag| of the critical root there, rad/s.
+    """
     from scipy import optimize
 
     speeds = np.asarray(speeds, float)
@@ -585,7 +1115,21 @@ def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequ
 class StrainLQR:
     """u = u0 - K dx from an LQR whose state weights are on the strain and strain-rate states only (thesis
     sec. 2.2); K uses every state but altitude (feedback "full") or the strains and strain rates only ("strains").
-    riccati_residual: |A^T P + P A - P B R^-1 B^T P + Q| over its largest term (the solution's accuracy)."""
+    riccati_residual: |A^T P + P A - P B R^-1 B^T P + Q| over its largest term (the solution's accuracy).
+
+    Attributes
+    ----------
+    K : numpy.ndarray, shape (n_controls, nx)
+        The gain (zero in the columns the feedback leaves out).
+    Q : numpy.ndarray, shape (nx, nx)
+        The state weight.
+    R : numpy.ndarray, shape (n_controls, n_controls)
+        The control weight.
+    design_eigenvalues : numpy.ndarray
+        Eigenvalues of the design model's closed loop.
+    riccati_residual : float
+        Relative residual of the Riccati solution.
+    """
 
     K: np.ndarray                # (n_controls, nx): zero in the columns the feedback leaves out
     Q: np.ndarray
@@ -606,7 +1150,35 @@ def strain_lqr(lin: LinearModel, max_strain: float, max_strain_rate: float, max_
     feedback = "full": the Riccati solution of the whole linear model (the altitude state, which feeds nothing back
     at constant density, left out): the weights are on strains only, the gain uses every state.
     feedback = "strains": the Riccati solution of the structural subsystem (strain and strain-rate rows and
-    columns of A; rigid body and inflow held at trim), so the gain acts on strains and strain rates only."""
+    columns of A; rigid body and inflow held at trim), so the gain acts on strains and strain rates only.
+
+    Parameters
+    ----------
+    lin : LinearModel
+        The linear model.
+    max_strain : float
+        Largest acceptable strain (Bryson), 1/m.
+    max_strain_rate : float
+        Largest acceptable strain rate, 1/(m s).
+    max_control : float
+        Largest acceptable deflection, rad.
+    q_weight : float, optional
+        Factor on Q. Default 1.
+    r_weight : float, optional
+        Factor on R. Default 1.
+    feedback : str, optional
+        ``"full"`` (default) or ``"strains"``.
+
+    Returns
+    -------
+    StrainLQR
+        The gain and its weights.
+
+    Raises
+    ------
+    ValueError
+        For a non-positive scale or weight, or another `feedback`.
+    """
     for name, v in (("max_strain", max_strain), ("max_strain_rate", max_strain_rate),
                     ("max_control", max_control), ("q_weight", q_weight), ("r_weight", r_weight)):
         if not (np.isfinite(v) and v > 0):
@@ -638,7 +1210,22 @@ def strain_lqr(lin: LinearModel, max_strain: float, max_strain_rate: float, max_
 def closed_loop_matrix(lin: LinearModel, lqr: StrainLQR | None, actuator_time: float | None = None) -> np.ndarray:
     """A - B_c K (u = u0 - K dx on the control surfaces, thrust held). With actuator_time tau (s) each surface is a
     first-order servo, delta' = (u_cmd - delta) / tau, and the matrix is that of (dx, delta): [[A, B_c], [-K/tau,
-    -I/tau]] (open loop: K = 0)."""
+    -I/tau]] (open loop: K = 0).
+
+    Parameters
+    ----------
+    lin : LinearModel
+        The linear model.
+    lqr : StrainLQR or None
+        The gain; None for the open loop.
+    actuator_time : float, optional
+        Servo time constant, s; none by default.
+
+    Returns
+    -------
+    numpy.ndarray
+        The closed-loop matrix (nx, or nx + n_controls with servos).
+    """
     nc = lin.B.shape[1] - 1
     if actuator_time is None:
         return lin.A if lqr is None else lin.A - lin.B[:, :nc] @ lqr.K
@@ -648,7 +1235,29 @@ def closed_loop_matrix(lin: LinearModel, lqr: StrainLQR | None, actuator_time: f
 
 def servo_loop_matrix(A, B_c, K, actuator_time: float) -> np.ndarray:
     """[[A, B_c], [-K/tau, -I/tau]]: the loop u_cmd = -K dx through first-order servos delta' = (u_cmd - delta)/tau,
-    state (dx, delta)."""
+    state (dx, delta).
+
+    Parameters
+    ----------
+    A : numpy.ndarray, shape (nx, nx)
+        Plant state matrix.
+    B_c : numpy.ndarray, shape (nx, n_controls)
+        Control-surface columns of B.
+    K : numpy.ndarray, shape (n_controls, nx)
+        The gain.
+    actuator_time : float
+        Servo time constant tau, s; positive.
+
+    Returns
+    -------
+    numpy.ndarray, shape (nx + n_controls, nx + n_controls)
+        The loop matrix.
+
+    Raises
+    ------
+    ValueError
+        If `actuator_time` is not positive.
+    """
     if not (np.isfinite(actuator_time) and actuator_time > 0):
         raise ValueError(f"actuator_time must be positive (s), got {actuator_time}")
     nc = B_c.shape[1]
@@ -657,6 +1266,19 @@ def servo_loop_matrix(A, B_c, K, actuator_time: float) -> np.ndarray:
 
 @dataclass
 class LinearResponse:
+    """A time response of the linear model (:func:`linear_response`).
+
+    Attributes
+    ----------
+    t : numpy.ndarray, shape (n_t,)
+        Time, s.
+    x : numpy.ndarray, shape (n_t, nx)
+        State deviations from trim.
+    y : dict of str to numpy.ndarray
+        Output name -> deviations (SI; pitch in rad).
+    control : numpy.ndarray, shape (n_t, n_controls)
+        Control-surface deviations, rad.
+    """
     t: np.ndarray
     x: np.ndarray                # (n_t, nx) deviations from trim
     y: dict                      # output name -> (n_t,) deviations (SI; pitch in rad)
@@ -664,7 +1286,20 @@ class LinearResponse:
 
 
 def strip_forward_positions(model: SymmetricFlexibleAircraft, trim: FlexibleTrim) -> np.ndarray:
-    """Forward (y_B) position of every strip at trim (m): how far ahead of B's origin it meets a frozen gust."""
+    """Forward (y_B) position of every strip at trim (m): how far ahead of B's origin it meets a frozen gust.
+
+    Parameters
+    ----------
+    model : SymmetricFlexibleAircraft
+        The aircraft.
+    trim : FlexibleTrim
+        The trim.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_strips,)
+        Forward positions, m.
+    """
     H = model.beam.kinematics(trim.eps, stations=model.aero.stations).H
     return H[:, 1, 3]
 
@@ -673,7 +1308,39 @@ def linear_response(model: SymmetricFlexibleAircraft, lin: LinearModel, lqr: Str
                     max_state: float = 1e6, actuator_time: float | None = None) -> LinearResponse:
     """Response of the linear model to per-strip gust velocities wg (n_t, ns) and rates wgd, open loop (lqr None)
     or with u = -K dx (through first-order servos of time constant actuator_time, if given); exact zero-order-hold
-    discretisation on the uniform grid t. Raises RuntimeError when a state exceeds max_state (diverging)."""
+    discretisation on the uniform grid t. Raises RuntimeError when a state exceeds max_state (diverging).
+
+    Parameters
+    ----------
+    model : SymmetricFlexibleAircraft
+        The aircraft.
+    lin : LinearModel
+        Its linear model.
+    lqr : StrainLQR or None
+        The gain; None for the open loop.
+    t : array_like
+        Uniform time grid, s.
+    wg : array_like, shape (n_t, n_strips)
+        Gust velocity per strip, m/s.
+    wgd : array_like, shape (n_t, n_strips)
+        Its rate, m/s^2.
+    max_state : float, optional
+        Largest |state| before the response is declared divergent. Default 1e6.
+    actuator_time : float, optional
+        Servo time constant, s; none by default.
+
+    Returns
+    -------
+    LinearResponse
+        States, outputs and controls.
+
+    Raises
+    ------
+    ValueError
+        If `t` is not uniform.
+    RuntimeError
+        When a state exceeds `max_state`.
+    """
     t = np.asarray(t, float)
     dt = t[1] - t[0]
     if not np.allclose(np.diff(t), dt, rtol=1e-9, atol=1e-12):
@@ -705,7 +1372,24 @@ def linear_response(model: SymmetricFlexibleAircraft, lin: LinearModel, lqr: Str
 
 def count_periods(t, y, window: float, prominence: float = 0.05) -> int:
     """Oscillation periods of y in [0, window]: local maxima with a prominence above `prominence` times the
-    signal's range there (reading of the thesis's 'periods of vibration in the first four seconds')."""
+    signal's range there (reading of the thesis's 'periods of vibration in the first four seconds').
+
+    Parameters
+    ----------
+    t : array_like
+        Time, s.
+    y : array_like
+        The signal.
+    window : float
+        End of the window, s.
+    prominence : float, optional
+        Smallest prominence as a fraction of the signal's range in the window. Default 0.05.
+
+    Returns
+    -------
+    int
+        Number of peaks (0 for a constant signal).
+    """
     from scipy.signal import find_peaks
 
     t, y = np.asarray(t), np.asarray(y)
@@ -720,7 +1404,23 @@ def count_periods(t, y, window: float, prominence: float = 0.05) -> int:
 
 @dataclass
 class FlatBendingCalibration:
-    """Instability speed against the wing flat-bending factor, and the factor that best meets the target."""
+    """Instability speed against the wing flat-bending factor, and the factor that best meets the target.
+
+    Attributes
+    ----------
+    factors : numpy.ndarray
+        The flat-bending factors swept.
+    speeds : numpy.ndarray
+        Instability speed per factor, m/s (nan: none in the search range).
+    frequencies : numpy.ndarray
+        Frequency of the critical root per factor, rad/s.
+    target : float
+        The target instability speed, m/s.
+    factor : float
+        The interpolated factor meeting the target, or the factor closest to it.
+    bracketed : bool
+        Whether the sweep spans the target (then `factor` meets it).
+    """
 
     factors: np.ndarray
     speeds: np.ndarray           # instability speed per factor (nan: none in the search range)
@@ -735,7 +1435,33 @@ def calibrate_flat_bending(build, factors, target: float, search_speeds, min_fre
     """Instability speed (instability_speed_search) for each flat-bending factor; build(factor) makes the model.
     When the target lies between two factors' speeds, the factor is interpolated linearly between them (to be
     verified by the caller); otherwise the factor whose speed is nearest to the target is returned, bracketed
-    False (no silent fit: the caller must report that the target is out of reach)."""
+    False (no silent fit: the caller must report that the target is out of reach).
+
+    Parameters
+    ----------
+    build : callable
+        ``build(factor)`` -> the model.
+    factors : array_like
+        Factors, ascending.
+    target : float
+        Target instability speed, m/s.
+    search_speeds : array_like
+        Speed grid of each search, m/s.
+    min_frequency : float, optional
+        Smallest |imag| of an oscillatory root, rad/s. Default 1.
+    xtol : float, optional
+        Speed tolerance, m/s. Default 0.05.
+
+    Returns
+    -------
+    FlatBendingCalibration
+        The sweep and the factor.
+
+    Raises
+    ------
+    RuntimeError
+        If no factor has an instability in the search range.
+    """
     factors = np.asarray(factors, float)
     out = [instability_speed_search(build(f), search_speeds, min_frequency, xtol) for f in factors]
     speeds = np.array([o[0] for o in out])
@@ -756,7 +1482,30 @@ def discrete_gust_inputs(model: SymmetricFlexibleAircraft, trim: FlexibleTrim, t
                          offset: float):
     """Per-strip (w_g, dw_g/dt) of the thesis's 1-cos gust (eq. 2.32; aselib.dynamics.gusts.one_minus_cosine_gust_by_length)
     frozen in space, uniform along the span, its leading edge `offset` m ahead of B's origin at t = 0; each strip
-    meets it according to its forward position (gust penetration at the trim speed)."""
+    meets it according to its forward position (gust penetration at the trim speed).
+
+    Parameters
+    ----------
+    model : SymmetricFlexibleAircraft
+        The aircraft.
+    trim : FlexibleTrim
+        The trim.
+    t : array_like
+        Time, s.
+    amplitude : float
+        Peak gust velocity, m/s.
+    length : float
+        Gust length, m.
+    offset : float
+        Distance of its leading edge ahead of B's origin at t = 0, m.
+
+    Returns
+    -------
+    wg : numpy.ndarray, shape (n_t, n_strips)
+        Gust velocity at each strip, m/s (inertial +z).
+    wgd : numpy.ndarray, shape (n_t, n_strips)
+        Its rate, m/s^2.
+    """
     from aselib.dynamics.gusts import gust_penetration, one_minus_cosine_gust_by_length
 
     t = np.asarray(t, float)
@@ -774,7 +1523,32 @@ def dryden_gust_inputs(model: SymmetricFlexibleAircraft, trim: FlexibleTrim, t, 
     """Per-strip (w_g, dw_g/dt) of a seeded Dryden vertical gust (aselib.dynamics.gusts.dryden_time_series, MIL-spec form),
     frozen: a strip y metres ahead of B's origin sees the series y / V earlier (linear interpolation). The rate:
     with smoothing_time (s) the exact rate of the lagged series (see dryden_time_series: the raw Dryden rate is
-    white noise), otherwise central differences of the sampled series (their size then depends on the step)."""
+    white noise), otherwise central differences of the sampled series (their size then depends on the step).
+
+    Parameters
+    ----------
+    model : SymmetricFlexibleAircraft
+        The aircraft.
+    trim : FlexibleTrim
+        The trim.
+    t : array_like
+        Uniform time grid, s.
+    sigma_w : float
+        RMS gust velocity, m/s.
+    L_w : float
+        Scale length, m.
+    seed : int
+        Random seed.
+    smoothing_time : float, optional
+        Time constant of the lag that makes the rate exact, s; none by default.
+
+    Returns
+    -------
+    wg : numpy.ndarray, shape (n_t, n_strips)
+        Gust velocity at each strip, m/s (inertial +z).
+    wgd : numpy.ndarray, shape (n_t, n_strips)
+        Its rate, m/s^2.
+    """
     from aselib.dynamics.gusts import dryden_time_series
 
     t = np.asarray(t, float)
