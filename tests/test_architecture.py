@@ -172,19 +172,40 @@ def _bindings(path: Path) -> dict[str, str]:
 def private_accesses(path: Path, owners: dict[str, set[str]]) -> list[str]:
     """Attribute accesses ``x._name`` in a file that reach another aselib module's private name.
 
-    Two kinds are found: ``x`` is a name the file imported from aselib (a module or one of its objects), e.g.
-    ``frames._vector``; or ``x`` is anything but ``self``/``cls``/``super()`` and ``_name`` is defined only in
-    other aselib modules (`owners`: private name -> the modules defining it), e.g. ``model._check(...)`` on another
-    module's class. A private module of the file's own package may be used. (Without types the reader cannot tell
-    ``other._x`` from an access to the file's own ``_x`` when both modules define that name.)"""
+    Three kinds are found: ``x`` is a name the file imported from aselib (a module or one of its objects), e.g.
+    ``frames._vector``; ``x`` is an argument annotated with a class imported from another aselib module, e.g.
+    ``beam._Mb`` with ``beam: StrainBeam``; or ``x`` is anything but ``self``/``cls``/``super()`` and ``_name`` is
+    defined only in other aselib modules (`owners`: private name -> the modules defining it), e.g.
+    ``model._check(...)`` on another module's class. A private module of the file's own package may be used.
+    (Without a type the reader cannot tell ``other._x`` from an access to the file's own ``_x`` when both modules
+    define that name.)"""
     tree = ast.parse(path.read_text(), filename=str(path))
     here = module_name(path)
     imported = _bindings(path)
     bad = []
+    # arguments annotated with a class imported from another aselib module: ``beam: StrainBeam`` -> beam._x
+    typed: dict[int, str] = {}
+    for func in ast.walk(tree):
+        if isinstance(func, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for arg in func.args.posonlyargs + func.args.args + func.args.kwonlyargs:
+                note = arg.annotation
+                name = (note.id if isinstance(note, ast.Name) else note.value if isinstance(note, ast.Constant)
+                        and isinstance(note.value, str) else None)
+                if name in imported:
+                    origin = imported[name]
+                    module = origin if origin in MODULES else origin.rpartition(".")[0]
+                    if module != here and not _internal_of(module, here):
+                        for use in ast.walk(func):
+                            if isinstance(use, ast.Attribute) and isinstance(use.value, ast.Name) \
+                                    and use.value.id == arg.arg:
+                                typed[id(use)] = origin
     for node in ast.walk(tree):
         if not (isinstance(node, ast.Attribute) and _private(node.attr)):
             continue
         base = node.value
+        if id(node) in typed:
+            bad.append(f"{here} line {node.lineno}: {ast.unparse(node)} (of a {typed[id(node)]})")
+            continue
         if isinstance(base, ast.Name) and base.id in ("self", "cls") or (
                 isinstance(base, ast.Call) and isinstance(base.func, ast.Name) and base.func.id == "super"):
             continue
@@ -267,7 +288,9 @@ def test_the_checker_sees_a_private_access(tmp_path):
                        "check = frames._vector\n"
                        "ok = _checks.vector\n"
                        "class Own:\n    def _mine(self):\n        return 1\n"
-                       "def use(model, own):\n    own._mine()\n    _checks._helper\n    return model._check(1)\n")
+                       "def use(model, own):\n    own._mine()\n    _checks._helper\n    return model._check(1)\n"
+                       "from aselib.structures.strain_beam import StrainBeam\n"
+                       "def typed(beam: StrainBeam, other: Own):\n    return beam._Mb, other._Mb\n")
     global REPO_ROOT
     saved = REPO_ROOT
     try:
@@ -277,4 +300,5 @@ def test_the_checker_sees_a_private_access(tmp_path):
     finally:
         REPO_ROOT = saved
     assert found == ["aselib.dynamics.bad line 2: frames._vector (aselib.dynamics.frames)",
-                     "aselib.dynamics.bad line 10: model._check (a private name of aselib.aircraft.transport.six_dof)"]
+                     "aselib.dynamics.bad line 10: model._check (a private name of aselib.aircraft.transport.six_dof)",
+                     "aselib.dynamics.bad line 13: beam._Mb (of a aselib.structures.strain_beam.StrainBeam)"]
