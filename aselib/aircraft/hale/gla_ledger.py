@@ -168,7 +168,22 @@ def ratio_reason(name: str, signal: str, ours: float, src: float, label: str, pr
 
 
 def rms_ratio(stats: dict, name: str, signal: str) -> float:
-    """The ratio of the averages: mean RMS of `name` over the mean RMS without GLA (scale-free, slide 46)."""
+    """The ratio of the averages: mean RMS of `name` over the mean RMS without GLA (scale-free, slide 46).
+
+    Parameters
+    ----------
+    stats : dict of str to aselib.aircraft.hale.gust_alleviation.DrydenStatistics
+        Per controller, with ``"no_gla"``.
+    name : str
+        The controller.
+    signal : str
+        One of ``SIGNALS``.
+
+    Returns
+    -------
+    float
+        The ratio.
+    """
     return stats[name].mean("rms", signal) / stats["no_gla"].mean("rms", signal)
 
 

@@ -45,7 +45,18 @@ def worst_pole(K_physical, design_plant: Callable, V0: float, speeds: Sequence[f
 
 
 def describe_worst_pole(worst: float) -> str:
-    """The slowest pole in words: neutral within :data:`NEUTRAL_POLE` of the axis, else its value."""
+    """The slowest pole in words: neutral within :data:`NEUTRAL_POLE` of the axis, else its value.
+
+    Parameters
+    ----------
+    worst : float
+        Largest real part of the closed-loop poles, 1/s.
+
+    Returns
+    -------
+    str
+        The description.
+    """
     if abs(worst) < NEUTRAL_POLE:
         return "slowest pole within 3e-4 1/s of the axis: the neutral speed mode"
     return f"max Re(pole) = {worst:.2g} 1/s"
@@ -171,6 +182,11 @@ def plotted_quantity(response: dict, quantity: str) -> np.ndarray:
     -------
     numpy.ndarray
         The plotted values.
+
+    Raises
+    ------
+    ValueError
+        For an unknown quantity.
     """
     series = {"load_factor": lambda r: 1 + r["load_factor"], "altitude": lambda r: r["altitude"],
               "root_moment": lambda r: r["root_bending_moment"], "max_stress": lambda r: r["max_stress"] / 1e6}
@@ -193,6 +209,11 @@ def envelope(responses: Sequence[dict], quantity: str) -> tuple[float, float]:
     -------
     tuple of float
         Smallest and largest plotted value.
+
+    Raises
+    ------
+    ValueError
+        For no responses (or an unknown quantity).
     """
     if not responses:
         raise ValueError("an envelope needs at least one response")
