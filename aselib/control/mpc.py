@@ -21,6 +21,7 @@ Conventions (the slides are garbled by text extraction; how they were read is st
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -485,6 +486,7 @@ class MpcController:
         self._Kx, self._Kw, self._Kr = HQ @ Gc, HQ @ Gwc, -HQ
         self._Ke = HQ @ Goc @ self.L if self.L is not None else np.zeros((self.Nu * m, n))
         self._Kb = -(Mdiff.T @ Sbar)[:, :m]
+        self._rate_weighted = bool(np.any(self._Kb))
         self._cut = cut
         self.u_min, self.u_max = _bound(u_min, m, -np.inf, "u_min"), _bound(u_max, m, np.inf, "u_max")
         self.du_min, self.du_max = _bound(du_min, m, -np.inf, "du_min"), _bound(du_max, m, np.inf, "du_max")
@@ -513,6 +515,16 @@ class MpcController:
             first = self._families.index("rate") * self.Nu * m if "rate" in self._families else None
             self._static_bounds = (l, u, first)
             settings = qp_settings if qp_settings is not None else osqp_settings
+            # Per-step QP data lives in these buffers, updated in place: only the first rate rows' bounds move
+            # (by u_{k-1}); DAQP gets its bounds pre-clipped to its +-1e30 "no bound" (the same numbers DaqpQp.solve
+            # would pass), the other solvers the bounds as given.
+            clip = DaqpQp.clip_bounds if self.solver == "daqp" else np.array
+            self._bound_buffers = (clip(l), clip(u))
+            if first is not None:  # views of the moving rows: (static lower, static upper, lower, upper)
+                rows = slice(first, first + m)
+                self._moving_bounds = (l[rows], u[rows], self._bound_buffers[0][rows], self._bound_buffers[1][rows])
+            else:
+                self._moving_bounds = None
             if self.solver == "dense":
                 self._qp = DenseActiveSetQp(self.P, self.constraint_matrix, l, u, osqp_settings=settings)
             elif self.solver == "daqp":
@@ -534,6 +546,10 @@ class MpcController:
         self._x_pred = None
         self._U_last = None
         self.k = 0
+        # Buffers of one step (the linear term and a scratch product), and the model matrices as arrays.
+        self._q, self._tmp = np.empty(self.Nu * m), np.empty(self.Nu * m)
+        self._A, self._B, self._Bw = self.model.A, self.model.B, self.model.Bw
+        self._sizes = (self.model.n_states, m, self.model.n_disturbances)
 
     def _warm_start(self):
         """Dense path: the previous sequence shifted one step (last move repeated), made exactly feasible by
@@ -654,21 +670,27 @@ class MpcController:
             If the QP solver fails (the message names the step).
         """
         model = self.model
-        n, m, nz, nw = model.n_states, model.n_controls, model.n_tracked, model.n_disturbances
+        n, m, nw = self._sizes
         x = np.asarray(x, dtype=float).reshape(n)
-        if not np.all(np.isfinite(x)):
+        if not math.isfinite(x.sum()):  # NaN and inf propagate into the sum (cheaper than isfinite(x).all())
             raise ValueError(f"MPC step {self.k}: measured state is not finite")
         e = np.zeros(n) if self._x_pred is None else x - self._x_pred  # used only if L is given
-        # q = linear_term(x, e, W, Zref, u_prev), skipping the products with absent (zero) preview and reference
-        q = self._Kx @ x + self._Kb @ self.u_prev
+        # q = linear_term(x, e, W, Zref, u_prev) in the preallocated buffer, skipping the products with absent
+        # (zero) preview and reference; the same products and sums as linear_term, so the same numbers.
+        q, tmp = self._q, self._tmp
+        np.matmul(self._Kx, x, out=q)
+        if self._rate_weighted:  # Kb = 0 without a rate weight
+            np.matmul(self._Kb, self.u_prev, out=tmp)
+            q += tmp
         if self.L is not None:
-            q += self._Ke @ e
+            np.matmul(self._Ke, e, out=tmp)
+            q += tmp
         W = None
         if w_preview is not None:
             W = self._stack(w_preview, nw, self.Np + 1, "w_preview")
             q += self._Kw @ W
         if reference is not None:
-            Zref = self._stack(reference, nz, self.Np, "reference")
+            Zref = self._stack(reference, model.n_tracked, self.Np, "reference")
             if self.terminal == "state":
                 Zref = np.r_[Zref[:self._cut], np.zeros(n)]
             q += self._Kr @ Zref
@@ -677,17 +699,27 @@ class MpcController:
             U = -sla.cho_solve(self._chol, q)
             sol = QpSolution(U, "closed_form", 0, time.perf_counter() - start)
         else:
-            l, u = self.constraint_bounds(self.u_prev)
-            if self.solver == "dense":
+            l, u = self._bound_buffers
+            moving = self._moving_bounds
+            if moving is not None:  # the first rate rows: du_min + u_{k-1} <= u_k <= du_max + u_{k-1}
+                np.add(moving[0], self.u_prev, out=moving[2])
+                np.add(moving[1], self.u_prev, out=moving[3])
+            if self.solver == "daqp":
+                # bounds kept ordered: the same shift is added to both sides of l0 <= u0 (rounding is monotone)
+                sol = (self._qp.solve_prepared(q, l, u, context=f"at MPC step {self.k}") if moving is not None else
+                       self._qp.solve_prepared(q, context=f"at MPC step {self.k}"))
+            elif self.solver == "dense":
                 x0, guess = self._warm_start()
-                sol = self._qp.solve(q, l, u, x0=x0, active=guess, context=f"at MPC step {self.k}")
+                sol = self._qp.solve(q, l.copy(), u.copy(), x0=x0, active=guess, context=f"at MPC step {self.k}")
                 self._U_last = sol.x
             else:
                 sol = self._qp.solve(q, l, u, context=f"at MPC step {self.k}")
         u_k = sol.x[:m].copy()
-        self._x_pred = model.A @ x + model.B @ u_k  # uncorrected x^p_{k+1}
+        x_pred = self._A @ x
+        x_pred += self._B @ u_k  # uncorrected x^p_{k+1}
         if W is not None and nw:
-            self._x_pred += model.Bw @ W[:nw]
+            x_pred += self._Bw @ W[:nw]
+        self._x_pred = x_pred
         self.u_prev = u_k
         self.k += 1
         return MpcStep(u_k, sol.x, e, sol.solve_time, sol.iterations)
@@ -810,18 +842,21 @@ def simulate_closed_loop(plant: ct.StateSpace, controller: MpcController, x0, di
     u, y = np.zeros((n_steps, m)), np.zeros((n_steps, plant.noutputs))
     e, times, iters = np.zeros((n_steps, model.n_states)), np.zeros(n_steps), np.zeros(n_steps, dtype=int)
     controller.reset(u_prev)
+    uw = np.zeros(m + nw)                           # [u_k; w_k], filled in place
+    horizon = np.arange(controller.Np + 1)
+    step = controller.step
     for k in range(n_steps):
         preview_k = None
         if preview_steps and nw:
-            idx = np.minimum(np.arange(k, k + controller.Np + 1), n_steps - 1)
+            idx = np.minimum(horizon + k, n_steps - 1)
             preview_k = w[idx]
             preview_k[preview_steps:] = 0.0         # beyond the preview the disturbance is unknown: zero
-        s = controller.step(Mx @ x[k], reference=reference, w_preview=preview_k)
-        uw = np.r_[s.u, w[k]]
+        s = step(Mx @ x[k], reference=reference, w_preview=preview_k)
+        uw[:m], uw[m:] = s.u, w[k]
         u[k], e[k], times[k], iters[k] = s.u, s.e, s.solve_time, s.iterations
         y[k] = Cp @ x[k] + Dp @ uw
         x[k + 1] = Ap @ x[k] + Bp @ uw
-        if not np.all(np.isfinite(x[k + 1])):
+        if not np.isfinite(x[k + 1]).all():
             raise FloatingPointError(f"closed-loop simulation diverged (non-finite state) at step {k}")
     return ClosedLoopResult(np.arange(n_steps + 1) * model.dt, x, u, y, e, times, iters,
                             {"solver": controller.solver, "Np": controller.Np, "Nu": controller.Nu})

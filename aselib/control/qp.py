@@ -386,9 +386,23 @@ class DaqpQp:
         self.last_multipliers = np.zeros(A.shape[0])
 
     @staticmethod
-    def _clip(b):
+    def clip_bounds(b) -> np.ndarray:
+        """Bounds as DAQP takes them: a new float array with entries beyond +-1e30 (DAQP's "no bound") clipped.
+
+        Parameters
+        ----------
+        b : array_like
+            Bounds, infinite entries allowed.
+
+        Returns
+        -------
+        numpy.ndarray
+            The clipped copy.
+        """
         # DAQP treats |b| >= 1e30 as no bound; keep infinities out of its arithmetic.
         return np.maximum(np.minimum(np.asarray(b, dtype=float), 1e30), -1e30)  # (cheaper than np.clip)
+
+    _clip = clip_bounds
 
     @property
     def settings(self) -> dict:
@@ -433,6 +447,51 @@ class DaqpQp:
                                       bupper=self._clip(self._u))
         else:
             flag = self._model.update(f=np.asarray(q, dtype=float))
+        if flag < 0:
+            raise QpError(f"DAQP update failed{' ' + context if context else ''}: exit flag {flag}")
+        x, _, flag, info = self._model.solve()
+        if flag <= 0:
+            where = f" {context}" if context else ""
+            raise QpError(f"DAQP did not solve the QP{where}: exit flag {flag} "
+                          f"({DAQP_EXITFLAGS.get(flag, 'see DAQP docs')}) after {info['iterations']} iterations")
+        self.last_multipliers = info["lam"]
+        return QpSolution(x, "solved" if flag == 1 else DAQP_EXITFLAGS.get(int(flag), str(flag)),
+                          int(info["iterations"]), float(info["solve_time"]))
+
+
+    def solve_prepared(self, q: np.ndarray, lower: np.ndarray | None = None, upper: np.ndarray | None = None, *,
+                       context: str = "") -> QpSolution:
+        """:meth:`solve` for a caller that keeps its data ready: the closed-loop step's lean path.
+
+        No conversion, copy or check: `q` and the bounds must be float64 arrays of the right sizes, the bounds
+        already clipped by :meth:`clip_bounds` and ordered (lower <= upper), as the caller guarantees by
+        construction (:class:`aselib.control.mpc.MpcController` keeps them in buffers updated in place). DAQP
+        copies the data into its workspace, so the caller may overwrite its buffers afterwards. The stored bounds
+        of :meth:`solve` are not updated.
+
+        Parameters
+        ----------
+        q : numpy.ndarray, shape (n,)
+            Linear term.
+        lower, upper : numpy.ndarray, shape (m,), optional
+            New clipped bounds, both or neither; the workspace's are kept when None.
+        context : str, optional
+            Text added to the error message.
+
+        Returns
+        -------
+        QpSolution
+            As :meth:`solve`.
+
+        Raises
+        ------
+        QpError
+            If the DAQP update fails or DAQP does not report success.
+        """
+        if lower is None:
+            flag = self._model.update(f=q)
+        else:
+            flag = self._model.update(f=q, blower=lower, bupper=upper)
         if flag < 0:
             raise QpError(f"DAQP update failed{' ' + context if context else ''}: exit flag {flag}")
         x, _, flag, info = self._model.solve()
