@@ -1,14 +1,18 @@
-"""Benchmark: QP time per closed-loop MPC step: OSQP and DAQP set up once and warm-started vs cvxpy with parameters (DPP).
+"""Benchmark: time of one closed-loop MPC step, DAQP/OSQP set up once and updated in place vs cvxpy with parameters.
 
-Test system (not the HALE aircraft): a random stable 40-state discrete plant with 3 controls, 2 disturbance inputs
-and 6 tracked outputs, Np = 30 (Nu = 30 and Nu = 10), input and input-rate bounds, driven by a seeded filtered
-random disturbance so that bounds are active in part of the run. The OSQP, DAQP (compiled dual active set,
-warm-started by the previous active set) and dense (numpy active set) paths are each timed as the whole
-``MpcController.step`` (linear term, bounds, update, solve). The cvxpy
-formulation (Parameters x, e, u_{k-1}; the condensed matrices as constants) solves the *same* QPs recorded from
-the OSQP run, so both see identical data; its solutions are compared with OSQP's.
+Headline case: notebook 03's HALE problem, built as the notebook builds it through aselib (the design data file,
+the 39-state Jones-aero plant, the 13-state quasi-steady prediction model, the "MPC with PE" controller: Np = 30,
+Nu = 10, 2 surfaces, position and rate bounds, L = I, slide 42's G_o), flying 30 s of Dryden turbulence (seed 0),
+the QPs that bind the bounds most. Each step of ``MpcController.step`` is timed whole (linear term, in-place
+bounds, DAQP update and solve, bookkeeping) as thread CPU time (less distorted by other processes than wall time;
+both are printed). The cvxpy formulation (DPP: Parameters x, e, u_{k-1}; the condensed matrices as constants)
+solves the *same* QPs recorded from the DAQP run, each timed from setting the parameters to the solution, with
+cvxpy's Clarabel and its OSQP (warm-started); its solutions must agree with DAQP's (asserted: max |U - U_daqp|
+<= 1e-4 rad, see TOLERANCE). The headline ratio is against the faster cvxpy backend.
 
-Run:  .venv/bin/python benchmarks/03_mpc_qp.py [--steps N] [--cvxpy-steps M]
+Second case (full mode only): a random stable 40-state plant with 3 controls (Nu = 30 and 10), as before.
+
+Run:  .venv/bin/python benchmarks/03_mpc_qp.py [--quick] [--steps N] [--cvxpy-steps M]
 """
 from __future__ import annotations
 
@@ -19,12 +23,21 @@ import time
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")  # single-threaded BLAS: small dense ops, and comparable runs
 
+from pathlib import Path
+
 import control as ct
 import cvxpy as cp
 import numpy as np
 import scipy.signal as ss
 
 from aselib.control.mpc import MpcController, mpc_model, simulate_closed_loop
+
+ROOT = Path(__file__).resolve().parents[1]
+#: asserted agreement of cvxpy's solutions with DAQP's exact KKT points, rad (1e-4 rad = 0.006 deg, against
+#: limits of 10 deg and 1.2 deg per step): Clarabel at its default tolerances (an interior point stopped at a
+#: relative gap of 1e-8, measured 2e-5 rad off on the HALE QPs) and OSQP at eps 1e-6 (ADMM, first-order accuracy)
+TOLERANCE = {"CLARABEL": 1e-4, "OSQP": 1e-4}
+CVXPY_OPTIONS = {"CLARABEL": {}, "OSQP": {"warm_start": True, "eps_abs": 1e-6, "eps_rel": 1e-6, "polish": False}}
 
 
 def random_stable_plant(rng, n=40, m=3, nw=2, p=6, dt=0.02):
@@ -62,8 +75,9 @@ def stats_ms(a):
     return np.median(a), np.percentile(a, 95)
 
 
-def closed_loop(ctrl, model, w):
-    """Closed loop with every step's wall and thread-CPU time and QP data (x, e, u_{k-1}, U) recorded."""
+def timed_closed_loop(ctrl, run):
+    """Run ``run()`` (a closed loop calling ctrl.step) with every step's wall and thread-CPU time and QP data
+    (x, e, u_{k-1}, U) recorded; returns (result, wall, cpu, log)."""
     log, inner = [], ctrl.step
 
     def timed_step(x, **kw):
@@ -75,25 +89,18 @@ def closed_loop(ctrl, model, w):
         return s
 
     ctrl.step = timed_step  # instance attribute: wraps this controller only
-    res = simulate_closed_loop(model.sys, ctrl, np.zeros(model.n_states), w, len(w))
+    try:
+        res = run()
+    finally:
+        del ctrl.step
     return res, np.array([r[0] for r in log]), np.array([r[1] for r in log]), log
 
 
-def run(Nu, rate_bounds, steps, cvxpy_steps, amplitude, rng_seed=0):
-    rng = np.random.default_rng(rng_seed)
-    model = random_stable_plant(rng)
-    b, a = ss.butter(2, 0.05)
-    w = ss.lfilter(b, a, rng.standard_normal((steps, 2)) * amplitude, axis=0)
-    rate = {"du_min": -0.2, "du_max": 0.2} if rate_bounds else {}
-    out = {}
-    for solver in ("osqp", "daqp", "dense"):
-        ctrl = MpcController(model, 30, Nu, np.eye(6), 0.01 * np.eye(3), S=0.1 * np.eye(3), u_min=-1.0,
-                             u_max=1.0, L=np.eye(40), solver=solver, **rate)
-        out[solver] = (ctrl, *closed_loop(ctrl, model, w))
-    ctrl, res, _, _, log = out["daqp"]  # exact solutions: the reference for the accuracy columns
+def cvxpy_times(ctrl, log, picks):
+    """cvxpy DPP solves of the recorded QPs ``picks``: {solver: (wall, cpu, max |U - U_daqp|)}, first solve dropped."""
     prob, U, x, e, upar = cvxpy_formulation(ctrl)
-    picks = np.linspace(0, steps - 1, cvxpy_steps).astype(int)
-    for solver, opts in (("CLARABEL", {}), ("OSQP", {"warm_start": True, "eps_abs": 1e-6, "eps_rel": 1e-6, "polish": False})):
+    out = {}
+    for solver, opts in CVXPY_OPTIONS.items():
         wall, cpu, diff = [], [], 0.0
         for k in picks:
             _, _, xk, ek, upk, Uk = log[k]
@@ -104,47 +111,108 @@ def run(Nu, rate_bounds, steps, cvxpy_steps, amplitude, rng_seed=0):
             wall.append(time.perf_counter() - t0)
             if prob.status != cp.OPTIMAL:
                 raise RuntimeError(f"cvxpy/{solver} status {prob.status} at step {k}")
-            diff = max(diff, np.abs(U.value - Uk).max())
-        out["cvxpy " + solver] = (np.array(wall[1:]), np.array(cpu[1:]), diff)  # first solve compiles
+            diff = max(diff, float(np.abs(U.value - Uk).max()))
+        out[solver] = (np.array(wall[1:]), np.array(cpu[1:]), diff)  # the first solve compiles the problem
     return out
+
+
+def hale_case(steps, cvxpy_steps):
+    """Notebook 03's HALE "MPC with PE" in Dryden turbulence; returns the printed lines and the headline ratio."""
+    from aselib.aircraft.hale import gust_alleviation as gla
+    from aselib.aircraft.hale.model import make_hale_aircraft
+    from aselib.dynamics.gusts import dryden_time_series
+
+    design = gla.load_gla_design(ROOT / "data" / "03_mpc_gla_design.yaml")
+    setup = gla.build_setup_from_design(design, make_hale_aircraft(n_modes=design.plant_modes),
+                                        make_hale_aircraft(n_modes=design.model_modes))
+    n = min(steps, int(round(design.dryden_duration / setup.dt)))
+    gust = dryden_time_series(design.dryden_duration, setup.dt, design.speed, design.gust_amplitude,
+                              design.dryden_scale_length, 0).w[:n]
+    runs = {}
+    for solver in ("daqp", "osqp"):
+        ctrl = gla.design_controllers(setup, design, solver=solver)["mpc_pe"]
+        runs[solver] = (ctrl, *timed_closed_loop(ctrl, lambda c=ctrl: gla.run_gla(setup, c, gust)))
+    ctrl, res, _, _, log = runs["daqp"]
+    bound = np.r_[ctrl.u_max, ctrl.du_max]
+    # the recorded QPs with most active bounds first (the hard ones), then evenly spread ones
+    active = np.array([np.count_nonzero(np.abs(r[5]).reshape(-1, 2) >= ctrl.u_max - 1e-9) for r in log])
+    hard = np.argsort(-active, kind="stable")[:cvxpy_steps // 2]
+    picks = np.unique(np.r_[hard, np.linspace(0, n - 1, cvxpy_steps - len(hard)).astype(int)])
+    picks = np.r_[picks[:1], picks]  # the first (compiling) solve is dropped
+    cv = cvxpy_times(ctrl, log, picks)
+    lines = [f"HALE MPC with PE (notebook 03): {ctrl.Nu * 2} variables, {ctrl.constraint_matrix.shape[0]} constraint "
+             f"rows, {n} steps of Dryden turbulence (seed 0); a surface at its position bound somewhere on the horizon "
+             f"in {100 * np.mean(active > 0):.0f} % of steps; limits {np.round(bound, 4)} rad",
+             "times per closed-loop step in ms as median / p95, thread CPU time [wall time]"]
+    base = {}
+    for solver in ("daqp", "osqp"):
+        c, r, wall, cpu, _ = runs[solver]
+        (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
+        base[solver] = cm
+        lines.append(f"  {solver:5s} MpcController.step: {cm:8.4f} / {c95:8.4f}  [{wm:8.4f} / {w95:8.4f}]  "
+                     f"iterations median {np.median(r.iterations):.0f}, max {r.iterations.max()}")
+    dU = np.abs(runs["osqp"][1].u - res.u).max()
+    lines.append(f"  max |u_osqp - u_daqp| over the closed loop: {dU:.1e} rad (daqp: exact KKT)")
+    for solver, (wall, cpu, diff) in cv.items():
+        (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
+        lines.append(f"  cvxpy {solver:8s} DPP : {cm:8.4f} / {c95:8.4f}  [{wm:8.4f} / {w95:8.4f}]  ({len(cpu)} QPs, "
+                     f"max |U - U_daqp| {diff:.1e} rad, asserted <= {TOLERANCE[solver]:g}) -> "
+                     f"{cm / base['daqp']:.0f}x the daqp step, {cm / base['osqp']:.1f}x the osqp step")
+        assert diff <= TOLERANCE[solver], f"cvxpy/{solver} disagrees with DAQP by {diff:.2e} rad"
+    fastest = min(np.median(cpu) for _, cpu, _ in cv.values())
+    return lines, fastest / np.median(runs["daqp"][3])
+
+
+def random_case(Nu, rate_bounds, steps, cvxpy_steps, amplitude, rng_seed=0):
+    rng = np.random.default_rng(rng_seed)
+    model = random_stable_plant(rng)
+    b, a = ss.butter(2, 0.05)
+    w = ss.lfilter(b, a, rng.standard_normal((steps, 2)) * amplitude, axis=0)
+    rate = {"du_min": -0.2, "du_max": 0.2} if rate_bounds else {}
+    out = {}
+    for solver in ("osqp", "daqp", "dense"):
+        ctrl = MpcController(model, 30, Nu, np.eye(6), 0.01 * np.eye(3), S=0.1 * np.eye(3), u_min=-1.0,
+                             u_max=1.0, L=np.eye(40), solver=solver, **rate)
+        out[solver] = (ctrl, *timed_closed_loop(
+            ctrl, lambda c=ctrl: simulate_closed_loop(model.sys, c, np.zeros(model.n_states), w, len(w))))
+    ctrl, res, _, _, log = out["daqp"]  # exact solutions: the reference for the accuracy columns
+    picks = np.linspace(0, steps - 1, cvxpy_steps).astype(int)
+    cv = cvxpy_times(ctrl, log, np.r_[picks[:1], picks])
+    n_active = np.array([np.count_nonzero(np.abs(r[5]) > 1 - 1e-7) for r in log])
+    print(f"\nrandom plant, Nu = {Nu}, {'input and rate' if rate_bounds else 'input (box) only'} bounds: {Nu * 3} "
+          f"variables, {ctrl.constraint_matrix.shape[0]} constraint rows, {steps} steps; input bound active "
+          f"somewhere on the horizon in {100 * np.mean(n_active > 0):.0f} % of steps")
+    base = {}
+    for solver in ("osqp", "daqp", "dense"):
+        c, r, wall, cpu, _ = out[solver]
+        (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
+        base[solver] = cm
+        extra = f", OSQP fallbacks {c._qp.fallbacks}" if solver == "dense" else ""
+        print(f"  {solver:5s} step : {cm:7.3f} / {c95:7.3f}  [{wm:7.3f} / {w95:7.3f}]  iterations median "
+              f"{np.median(r.iterations):.0f}, max {r.iterations.max()}{extra}")
+    for solver, (wall, cpu, diff) in cv.items():
+        (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
+        print(f"  cvxpy {solver:8s} DPP: {cm:7.3f} / {c95:7.3f}  [{wm:7.3f} / {w95:7.3f}]  (max |U - U_daqp| "
+              f"{diff:.1e}, asserted <= {TOLERANCE[solver]:g}) -> {cm / base['daqp']:.0f}x daqp, "
+              f"{cm / base['osqp']:.1f}x osqp, {cm / base['dense']:.1f}x dense")
+        assert diff <= TOLERANCE[solver], f"cvxpy/{solver} disagrees with DAQP by {diff:.2e}"
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=1000)
-    parser.add_argument("--cvxpy-steps", type=int, default=60)
-    parser.add_argument("--amplitude", type=float, default=3.0, help="disturbance scale (bounds activity)")
+    parser.add_argument("--quick", action="store_true", help="HALE case only, 600 steps, 40 cvxpy QPs (< 30 s)")
+    parser.add_argument("--steps", type=int, default=1500, help="closed-loop steps (HALE: at most 1500)")
+    parser.add_argument("--cvxpy-steps", type=int, default=120)
+    parser.add_argument("--amplitude", type=float, default=3.0, help="random plant's disturbance scale")
     args = parser.parse_args()
-    print("random stable plant: 40 states, 3 inputs, 2 disturbances, 6 tracked outputs; Np = 30, |u| <= 1, "
-          f"R = 0.01 I, S = 0.1 I, L = I; disturbance amplitude {args.amplitude}; load average "
-          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    print("times per closed-loop step in ms as median / p95, thread CPU time [wall time]")
-    for Nu, rate_bounds in ((30, True), (30, False), (10, True)):
-        out = run(Nu, rate_bounds, args.steps, args.cvxpy_steps, args.amplitude)
-        ctrl, res, _, _, log = out["daqp"]
-        n_active = np.array([np.count_nonzero(np.abs(r[5]) > 1 - 1e-7) for r in log])
-        print(f"\nNu = {Nu}, {'input and rate' if rate_bounds else 'input (box) only'} bounds: {Nu * 3} "
-              f"variables, {ctrl.constraint_matrix.shape[0]} constraint rows, {args.steps} steps; input bound active "
-              f"somewhere on the horizon in {100 * np.mean(n_active > 0):.0f} % of steps, applied input at a "
-              f"bound in {100 * np.mean(np.abs(res.u) > 1 - 1e-7):.0f} %")
-        base = {}
-        for solver in ("osqp", "daqp", "dense"):
-            ctrl, res, wall, cpu, log = out[solver]
-            (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
-            base[solver] = cm
-            extra = f", OSQP fallbacks {ctrl._qp.fallbacks}" if solver == "dense" else ""
-            print(f"  {solver:5s} direct : {cm:7.3f} / {c95:7.3f}  [{wm:7.3f} / {w95:7.3f}]  iterations median "
-                  f"{np.median(res.iterations):.0f}, max {res.iterations.max()}{extra}")
-        for solver in ("osqp", "dense"):
-            dU = np.abs(out[solver][1].u - out["daqp"][1].u).max()
-            print(f"  max |u_{solver} - u_daqp| over the closed loop: {dU:.1e} (daqp: exact KKT)")
-        print(f"  median ratio osqp / daqp: {base['osqp'] / base['daqp']:.1f}x")
-        for name in ("cvxpy CLARABEL", "cvxpy OSQP"):
-            wall, cpu, diff = out[name]
-            (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
-            print(f"  {name + ' DPP':19s}: {cm:7.3f} / {c95:7.3f}  [{wm:7.3f} / {w95:7.3f}]  ({len(cpu)} steps, "
-                  f"max |U - U_daqp| {diff:.1e}) -> median ratio: {cm / base['osqp']:.1f}x osqp, "
-                  f"{cm / base['daqp']:.0f}x daqp, {cm / base['dense']:.1f}x dense")
+    steps, cvxpy_steps = (600, 40) if args.quick else (args.steps, args.cvxpy_steps)
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    lines, ratio = hale_case(steps, cvxpy_steps)
+    print("\n".join(lines))
+    if not args.quick:
+        for Nu, rate_bounds in ((30, True), (30, False), (10, True)):
+            random_case(Nu, rate_bounds, min(args.steps, 1000), min(args.cvxpy_steps, 60), args.amplitude)
+    print(f"HALE MPC step: {ratio:.0f}x faster than cvxpy DPP (median thread CPU time, faster cvxpy backend)")
 
 
 if __name__ == "__main__":
