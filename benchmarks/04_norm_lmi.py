@@ -9,7 +9,8 @@ M C_y = C_y X was infeasible on this chain: it forces the Lyapunov matrix to dec
 states). Then the HALE designs of notebook 04 (17-state weighted plant, quasi-steady aero, 4 modes, in the notebook's
 Riccati coordinates): the nominal H2 design by state and by output feedback and the mixed H2 + generalised-H2
 design at the fitted plants of 66, 80, 96 m/s, Clarabel vs SCS in the same run (SCS may stop at its iteration limit or fail the closed-loop verification: reported, not hidden).
-Run: .venv/bin/python benchmarks/04_norm_lmi.py [--repeats N] [--no-hale]
+``--quick``: one run, the mass chain's state feedback only; the last line prints the SCS / Clarabel ratio.
+Run: .venv/bin/python benchmarks/04_norm_lmi.py [--quick] [--repeats N] [--no-hale]
 """
 from __future__ import annotations
 
@@ -61,12 +62,17 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--no-hale", action="store_true", help="skip the HALE designs of notebook 04")
+    parser.add_argument("--quick", action="store_true", help="one run, mass-chain state feedback only")
     args = parser.parse_args()
+    if args.quick:
+        args.repeats, args.no_hale = 1, True
     plant = chain_plant()
     specs = [nl.ChannelSpec("perf", "h2"), nl.ChannelSpec("peak", "hg", 0.5), nl.ChannelSpec("robust", "hinf", 0.1)]
     print(f"plant: {plant.n_states} states, {plant.B_w.shape[1]} disturbances, {plant.B_u.shape[1]} inputs, "
           f"{plant.C_y.shape[0]} measurements; best of {args.repeats} runs (synthesis + closed-loop verification)")
-    for label, kw in (("state feedback", {}), ("output feedback (joint N, M)", {"feedback": "output"})):
+    headline = None
+    cases = (("state feedback", {}), ("output feedback (joint N, M)", {"feedback": "output"}))
+    for label, kw in cases[:1] if args.quick else cases:
         results = {}
         for solver in ("CLARABEL", "SCS"):
             seconds, design = timed(plant, specs, solver, args.repeats, **kw)
@@ -80,9 +86,11 @@ def main():
         rel = abs(results["SCS"][1].objective / results["CLARABEL"][1].objective - 1)
         print(f"  {label:30s} SCS / Clarabel wall-time ratio {ratio:.2f} (solver alone {ratio_solver:.2f}); "
               f"objectives differ by {rel:.1e} (relative)")
+        headline = headline or (label, ratio)
 
     if not args.no_hale:
         hale(max(1, min(args.repeats, 2)))
+    print(f"mixed H2/Hg/Hinf LMI synthesis, mass chain, {headline[0]}: SCS takes {headline[1]:.1f}x Clarabel's wall time")
 
 
 def hale(repeats: int):

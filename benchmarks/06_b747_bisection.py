@@ -1,10 +1,13 @@
 """Benchmark (not a test): wall time of the full critical-damage bisection of notebook 06, per method,
 Clarabel against SCS in the same run, printed as a ratio. Budget: all four bisections under 5 s with Clarabel.
 
-Knob values are the notebook's fixed (calibrated, rounded) values. Run: .venv/bin/python benchmarks/06_b747_bisection.py
+Knob values are the notebook's fixed (calibrated, rounded) values. ``--quick``: the LQR and quadratic-stabilisation
+bisections only; the last line prints the SCS / Clarabel ratio.
+Run: .venv/bin/python benchmarks/06_b747_bisection.py [--quick]
 """
 from __future__ import annotations
 
+import argparse
 import time
 import warnings
 from pathlib import Path
@@ -21,6 +24,9 @@ TOL = 1e-3
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the LQR and quadratic-stabilisation bisections only")
+    args = parser.parse_args()
     warnings.simplefilter("ignore", UserWarning)      # cvxpy's 'may be inaccurate': statuses are handled
     ac = la.load_aircraft(ROOT / "data" / "06_b747_tail_loss_aircraft.yaml")
     scaling = la.StateScaling.by_speed(ac.u0)
@@ -34,6 +40,8 @@ def main() -> None:
         "gcc_pp": dict(x0=x0, rho=KNOBS["rho"], Qw=w * np.eye(8), Rw=w * np.eye(4),
                        regions=[rl.HalfPlane(KNOBS["pp_alpha"])]),
     }
+    if args.quick:
+        cases = {k: cases[k] for k in ("lqr", "qs")}
     rl.critical_damage(fam, "qs", x0=x0, rho=1e-2, tol=0.1)           # warm-up: imports, cvxpy caches
     rl.critical_damage(fam, "lqr", tol=0.1, **cases["lqr"])
     totals, cpu = {}, {}
@@ -56,9 +64,12 @@ def main() -> None:
     for method in cases:
         (mc, tc), (ms, ts) = rows[(method, "CLARABEL")], rows[(method, "SCS")]
         print(f"{method:8s} SCS/Clarabel time ratio {ts / tc:7.1f}   |mu_SCS - mu_Clarabel| = {abs(ms - mc):.4f}")
-    print(f"all four bisections: Clarabel {totals['CLARABEL']:.2f} s wall, {cpu['CLARABEL']:.2f} s cpu (budget 5 s: "
+    what = "all four bisections" if len(cases) == 4 else f"the {len(cases)} bisections {'/'.join(cases)}"
+    print(f"{what}: Clarabel {totals['CLARABEL']:.2f} s wall, {cpu['CLARABEL']:.2f} s cpu (budget 5 s: "
           f"{'met' if totals['CLARABEL'] < 5 else 'NOT met'} on wall time); SCS {totals['SCS']:.2f} s wall; "
           f"ratio SCS/Clarabel {totals['SCS'] / totals['CLARABEL']:.1f}")
+    print(f"B747 critical-damage bisections ({'/'.join(cases)}): SCS takes {totals['SCS'] / totals['CLARABEL']:.1f}x "
+          f"Clarabel's wall time")
 
 
 if __name__ == "__main__":

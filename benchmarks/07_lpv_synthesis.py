@@ -1,10 +1,13 @@
 """Benchmark of notebook 07 (not a timed test): LPV H2 grid synthesis, Clarabel against SCS in one run, and the cost
 of the nonlinear ONERA time simulation per simulated second.
 
-Run: .venv/bin/python benchmarks/07_lpv_synthesis.py   (budget: the 6 x 3 grid synthesis under 2 s with Clarabel)
+Run: .venv/bin/python benchmarks/07_lpv_synthesis.py [--quick]  (budget: the 6 x 3 grid synthesis under 2 s with
+Clarabel). ``--quick``: a 3 x 2 grid (speeds 10, 12.5, 15 m/s; eps 1, 0.5), no ONERA simulation; the last line
+prints the SCS / Clarabel ratio.
 """
 from __future__ import annotations
 
+import argparse
 import time
 from pathlib import Path
 
@@ -20,6 +23,9 @@ EPS = [1.0, 0.8, 0.5]
 
 
 def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the grid synthesis only, no ONERA simulation")
+    args = parser.parse_args()
     data = ts.load_section(ROOT / "data" / "07_flutter_onera_lpv_section.yaml")
     unsteady = ts.SectionDynamics(data.section, "unsteady")
 
@@ -27,10 +33,11 @@ def main():
         model = unsteady.linearize(speed)
         return model.A, model.B * eps
 
+    speeds, eps = (SPEEDS, EPS) if not args.quick else ([10.0, 12.5, 15.0], [1.0, 0.5])
     runs = {}
     for solver, options in (("CLARABEL", {}), ("SCS", {"eps": 1e-6, "max_iters": 200000})):
         start = time.perf_counter()
-        design = lpv.synthesize_lpv_h2(plant, SPEEDS, EPS, rate_bound=1.0, scaling=SCALING, input_weight=1.0,
+        design = lpv.synthesize_lpv_h2(plant, speeds, eps, rate_bound=1.0, scaling=SCALING, input_weight=1.0,
                                        solver=solver, **options)
         wall = time.perf_counter() - start
         runs[solver] = (design, wall)
@@ -41,8 +48,13 @@ def main():
           f"{abs(runs['SCS'][0].gamma / runs['CLARABEL'][0].gamma - 1):.2e} (relative)")
     print(f"budget (Clarabel under 2 s): {'met' if runs['CLARABEL'][1] < 2.0 else 'NOT met'}")
 
+    if not args.quick:
+        onera_simulations(data, runs["CLARABEL"][0])
+    print(f"LPV H2 grid synthesis ({len(speeds)} x {len(eps)}): SCS takes {ratio:.1f}x Clarabel's wall time")
+
+
+def onera_simulations(data, design):
     onera = ts.SectionDynamics(data.section, "onera", stall=data.stall, onera=data.onera)
-    design = runs["CLARABEL"][0]
     x0 = np.zeros(onera.n_states)
     x0[1] = 0.25
     for label, controller in (("open loop (LCO)", None),

@@ -8,7 +8,9 @@ The first form is what a user of a fresh clone meets (`./ase.sh regenerate` also
 timed separately). It needs figures/ to carry an inputs.json per notebook, written by the runner. The second form
 measures the decision's cost with the largest possible input set (every notebook "read" every file), in a scratch
 folder; it does not touch figures/. Each form runs the runner `--repeat` times in a fresh interpreter and prints
-the median and worst wall time; a run that executed anything is reported as such, not timed.
+the median and worst wall time; a run that executed anything is reported as such, not timed. ``--quick``: the
+second form (a scratch copy, so it never executes a notebook even when figures/ is stale), two runs each; the last
+line prints the idle run's wall time as a multiple of a bare interpreter start.
 """
 from __future__ import annotations
 
@@ -66,7 +68,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--upper-bound", action="store_true", help="every notebook depends on every file")
     parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--quick", action="store_true", help="--upper-bound with two runs each")
     args = parser.parse_args()
+    if args.quick:
+        args.repeat, args.upper_bound = 2, True
     runner = [sys.executable, "-m", "aselib.pipeline.reproduce"]
     with tempfile.TemporaryDirectory() as scratch:
         if args.upper_bound:
@@ -79,10 +84,13 @@ def main() -> None:
     print(f"{label}: wall median {statistics.median(seconds):.2f} s, worst {max(seconds):.2f} s; CPU median "
           f"{statistics.median(cpu):.2f} s ({args.repeat} runs); the interpreter alone (python -c pass): wall "
           f"median {statistics.median(bare):.2f} s; load average {os.getloadavg()[0]:.1f}")
-    if (ROOT / "ase.sh").is_file() and os.access(ROOT / "ase.sh", os.X_OK) and not args.upper_bound:
+    if (ROOT / "ase.sh").is_file() and os.access(ROOT / "ase.sh", os.X_OK) and not args.upper_bound \
+            and not args.quick:
         start = time.perf_counter()
         subprocess.run([str(ROOT / "ase.sh"), "regenerate"], cwd=ROOT, capture_output=True, text=True)
         print(f"./ase.sh regenerate (environment stamp check + idle run): {time.perf_counter() - start:.2f} s")
+    print(f"runner idle run ({label}): {statistics.median(seconds) / statistics.median(bare):.1f}x a bare "
+          f"interpreter start (wall medians; budget 2 s: {'met' if max(seconds) < 2 else 'NOT met'})")
 
 
 def time_runs_bare(repeat: int) -> list[float]:
