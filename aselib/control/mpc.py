@@ -31,6 +31,8 @@ import scipy.linalg as sla
 
 from aselib.control.qp import DaqpQp, DenseActiveSetQp, OsqpQp, QpError, QpSolution
 
+_sum = np.add.reduce  # the ufunc itself, without ndarray.sum's Python wrapper
+
 __all__ = ["MpcModel", "mpc_model", "PredictionMatrices", "prediction_matrices", "TerminalWeight",
            "terminal_weight", "TerminalCheck", "check_terminal_condition", "MpcController", "MpcStep",
            "ClosedLoopResult", "simulate_closed_loop", "QpError", "unconstrained_gain", "closed_loop_spectral_radius"]
@@ -672,7 +674,7 @@ class MpcController:
         model = self.model
         n, m, nw = self._sizes
         x = np.asarray(x, dtype=float).reshape(n)
-        if not math.isfinite(x.sum()):  # NaN and inf propagate into the sum (cheaper than isfinite(x).all())
+        if not math.isfinite(_sum(x)):  # NaN and inf propagate into the sum (cheaper than isfinite(x).all())
             raise ValueError(f"MPC step {self.k}: measured state is not finite")
         e = np.zeros(n) if self._x_pred is None else x - self._x_pred  # used only if L is given
         # q = linear_term(x, e, W, Zref, u_prev) in the preallocated buffer, skipping the products with absent
