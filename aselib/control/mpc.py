@@ -521,12 +521,11 @@ class MpcController:
             # (by u_{k-1}); DAQP gets its bounds pre-clipped to its +-1e30 "no bound" (the same numbers DaqpQp.solve
             # would pass), the other solvers the bounds as given.
             clip = DaqpQp.clip_bounds if self.solver == "daqp" else np.array
-            self._bound_buffers = (clip(l), clip(u))
-            if first is not None:  # views of the moving rows: (static lower, static upper, lower, upper)
-                rows = slice(first, first + m)
-                self._moving_bounds = (l[rows], u[rows], self._bound_buffers[0][rows], self._bound_buffers[1][rows])
-            else:
-                self._moving_bounds = None
+            static = np.vstack([l, u])                      # rows: lower, upper bounds
+            both = clip(static)
+            self._bound_buffers = (both[0], both[1])          # contiguous views of the one buffer
+            # views of the moving rows, (static, buffer), both bounds at once: one addition per step
+            self._moving_bounds = None if first is None else (static[:, first:first + m], both[:, first:first + m])
             if self.solver == "dense":
                 self._qp = DenseActiveSetQp(self.P, self.constraint_matrix, l, u, osqp_settings=settings)
             elif self.solver == "daqp":
@@ -704,8 +703,7 @@ class MpcController:
             l, u = self._bound_buffers
             moving = self._moving_bounds
             if moving is not None:  # the first rate rows: du_min + u_{k-1} <= u_k <= du_max + u_{k-1}
-                np.add(moving[0], self.u_prev, out=moving[2])
-                np.add(moving[1], self.u_prev, out=moving[3])
+                np.add(moving[0], self.u_prev, out=moving[1])
             if self.solver == "daqp":
                 # bounds kept ordered: the same shift is added to both sides of l0 <= u0 (rounding is monotone)
                 sol = (self._qp.solve_prepared(q, l, u, context=f"at MPC step {self.k}") if moving is not None else
