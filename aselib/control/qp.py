@@ -12,22 +12,23 @@ In the closed loop, :class:`aselib.control.mpc.MpcController` keeps the per-step
 with u_{k-1}) in buffers updated in place and calls :meth:`DaqpQp.solve_prepared`, which skips the conversions and
 checks of :meth:`DaqpQp.solve` (the buffers are valid by construction).
 
-OSQP on the HALE Dryden case (notebook 03's "MPC with PE (bias)", 20 variables, 40 rows, Dryden seed 0): with
-OSQP's own adaptive-rho threshold (``adaptive_rho_tolerance`` = 5) step 853 ends "solved inaccurate" after the
-4000 iterations (primal residual 7.2e-7, dual 2.6e-5); seeds 2 and 3 fail the same way (steps 1346, 278), 3 of the
-30 Dryden closed loops (10 seeds, 3 MPCs). The cause is not conditioning: P has eigenvalues 100..10760 (condition
-108). The QP's optimum there is a degenerate vertex, 20 active rows for 20 variables (the aileron at its position
-limit and the elevator at its rate limit over the whole control horizon) with multipliers up to 96 against moves
-of 0.17 rad or less; ADMM's linear rate on such a vertex is sensitive to the step size rho. After step 851 rho had
-been adapted to about 1.2 while OSQP's estimate at step 853 is 3.4: a factor 2.7, inside the 5x band in which OSQP
-does not update rho, so the iterations crawl. The same QP solved alone from step 852's solution converges in 435
-iterations; the run's history (the rho it carries) is what fails. Measured over the recorded QPs of that run:
+OSQP on the HALE Dryden case (notebook 03's "MPC with PE (bias)", 20 variables, 40 rows, Dryden seed 0): with OSQP's
+own adaptive-rho threshold (``adaptive_rho_tolerance`` = 5) step 853 ends "solved inaccurate" after the 4000
+iterations (primal residual 7.2e-7, dual 2.6e-5); seeds 2 and 3 fail the same way (steps 1346, 278), 3 of the 30
+Dryden closed loops (10 seeds, 3 MPCs). The cause is not conditioning: P has eigenvalues 100..10760 (condition 108).
+The QP's optimum there is a degenerate vertex, 20 active rows for 20 variables (the aileron at its position limit
+and the elevator at its rate limit over the whole control horizon) with multipliers up to 96 against moves of 0.17
+rad or less; ADMM's linear rate on such a vertex is sensitive to the step size rho. Rho was last updated at step
+851, to about 1.2 (OSQP's estimate then), while its estimate at step 853 is 3.4: a factor 2.7, inside the 5x band in
+which OSQP does not update rho, so the iterations crawl. The same QP solved alone from step 852's solution converges
+in 435 iterations; the run's history (the rho it carries) is what fails. Measured over the recorded QPs of that run:
 polishing does not help (still 4000 iterations; it needs a converged active set), a fixed rho fails 11 steps,
 ``max_iter`` 20000 passes (4175 needed), no Ruiz scaling (``scaling`` = 0) passes with at most 455 iterations and
-``adaptive_rho_tolerance`` = 2 with at most 1845. The default here is the last one (it addresses the mechanism,
-and on the random 40-state benchmark plant it does not cost iterations, while ``scaling`` = 0 triples the median
-there): over all 30 HALE Dryden closed loops OSQP then solves every step (at most 2045 iterations) and its inputs
-stay within 4.4e-5 rad of DAQP's exact solutions (the test pins the failure and the agreement).
+``adaptive_rho_tolerance`` = 2 with at most 1845. The default here is the last one: it addresses the mechanism, and
+on the random 40-state plant of ``benchmarks/03_mpc_qp.py`` it leaves the iteration counts about as they were
+(medians 130 / 40 / 55 against 155 / 35 / 60 in its three cases), while ``scaling`` = 0 triples one of them. Over
+all 30 HALE Dryden closed loops OSQP then solves every step (at most 2045 iterations) and its inputs stay within
+4.4e-5 rad of DAQP's exact solutions (the test pins the failure and the agreement).
 """
 from __future__ import annotations
 
