@@ -2,7 +2,8 @@
 Clarabel against SCS in the same run, printed as a ratio. Budget: all four bisections under 5 s with Clarabel.
 
 Knob values are the notebook's fixed (calibrated, rounded) values. ``--quick``: the LQR and quadratic-stabilisation
-bisections only; the last line prints the SCS / Clarabel ratio.
+bisections only, to a tolerance of 0.1 in mu instead of 1e-3 (SCS takes about 1 s of CPU a trial on the QS LMI);
+the last line prints the SCS / Clarabel ratio.
 Run: .venv/bin/python benchmarks/06_b747_bisection.py [--quick]
 """
 from __future__ import annotations
@@ -40,6 +41,7 @@ def main() -> None:
         "gcc_pp": dict(x0=x0, rho=KNOBS["rho"], Qw=w * np.eye(8), Rw=w * np.eye(4),
                        regions=[rl.HalfPlane(KNOBS["pp_alpha"])]),
     }
+    tol = 0.1 if args.quick else TOL
     if args.quick:
         cases = {k: cases[k] for k in ("lqr", "qs")}
     rl.critical_damage(fam, "qs", x0=x0, rho=1e-2, tol=0.1)           # warm-up: imports, cvxpy caches
@@ -52,7 +54,7 @@ def main() -> None:
         totals[solver] = cpu[solver] = 0.0
         for method, kwargs in cases.items():
             start, start_cpu = time.perf_counter(), time.process_time()
-            cd = rl.critical_damage(fam, method, tol=TOL, solver=solver, **kwargs)
+            cd = rl.critical_damage(fam, method, tol=tol, solver=solver, **kwargs)
             wall, used = time.perf_counter() - start, time.process_time() - start_cpu
             totals[solver] += wall
             cpu[solver] += used
