@@ -521,11 +521,10 @@ class MpcController:
             # (by u_{k-1}); DAQP gets its bounds pre-clipped to its +-1e30 "no bound" (the same numbers DaqpQp.solve
             # would pass), the other solvers the bounds as given.
             clip = DaqpQp.clip_bounds if self.solver == "daqp" else np.array
-            static = np.vstack([l, u])                      # rows: lower, upper bounds
-            both = clip(static)
-            self._bound_buffers = (both[0], both[1])          # contiguous views of the one buffer
-            # views of the moving rows, (static, buffer), both bounds at once: one addition per step
-            self._moving_bounds = None if first is None else (static[:, first:first + m], both[:, first:first + m])
+            self._bounds_static = np.vstack([l, u])           # rows: lower, upper bounds
+            self._bounds = clip(self._bounds_static)           # the buffer passed to the solver
+            self._moving_rows = None if first is None else slice(first, first + m)
+            self._bind_views()
             if self.solver == "dense":
                 self._qp = DenseActiveSetQp(self.P, self.constraint_matrix, l, u, osqp_settings=settings)
             elif self.solver == "daqp":
@@ -533,6 +532,24 @@ class MpcController:
             else:
                 self._qp = OsqpQp(self.P, self.constraint_matrix, l, u, settings=settings)
         self.reset()
+
+    def _bind_views(self):
+        """Views into the bound buffer: its two rows (the solver's l and u) and the moving rows of the static bounds
+        and of the buffer, both bounds at once (one addition per step)."""
+        if getattr(self, "_bounds", None) is None:
+            return
+        self._bound_buffers = (self._bounds[0], self._bounds[1])
+        rows = self._moving_rows
+        self._moving_bounds = None if rows is None else (self._bounds_static[:, rows], self._bounds[:, rows])
+
+    def __getstate__(self):
+        # a copy (pickling, e.g. to another process of a sweep) would turn the views into separate arrays that no
+        # longer share the buffer: leave them out and bind them again on unpickling
+        return {k: v for k, v in self.__dict__.items() if k not in ("_bound_buffers", "_moving_bounds")}
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._bind_views()
 
     def reset(self, u_prev=None) -> None:
         """Forget the previous step: u_{k-1} = u_prev (zero by default), no prediction error at the next step.

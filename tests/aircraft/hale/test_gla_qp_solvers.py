@@ -77,3 +77,19 @@ def test_in_place_step_equals_the_plain_formulation_and_returns_independent_arra
     for s, U, u, e in steps:
         assert np.array_equal(s.U, U) and np.array_equal(s.u, u) and np.array_equal(s.e, e)
     np.testing.assert_array_equal(np.array([s.u for s, *_ in steps]), run.u)
+
+
+def test_a_pickled_controller_flies_the_same_closed_loop(hale_dryden):
+    """A copy sent to another process (cloudpickle, as the sweeps do) keeps its bound buffer and the views the step
+    updates in place bound together: the same inputs over a Dryden run that reaches the bounds (DAQP: the OSQP
+    workspace cannot be pickled)."""
+    import pickle
+
+    import cloudpickle
+
+    design, setup, gust = hale_dryden
+    ctrl = gla.design_controllers(setup, design)["mpc_pe"]
+    copy = pickle.loads(cloudpickle.dumps(ctrl))
+    a, b = gla.run_gla(setup, ctrl, gust), gla.run_gla(setup, copy, gust)
+    assert np.abs(a.u).max() > 0.99 * design.u_max.min()
+    np.testing.assert_allclose(b.u, a.u, rtol=0, atol=1e-12)
