@@ -7,6 +7,28 @@ factors the KKT matrix once; each closed-loop step only updates q, l and u and w
 :class:`DaqpQp` does the same with DAQP (Arnström, Bemporad & Axehill, IEEE TAC 67(8), 2022), a dual active-set
 method that returns an exact KKT point and is warm-started by the previous step's active set.
 :func:`solve_qp_cvxpy` solves the same QP with cvxpy (CLARABEL by default) as an independent check.
+
+In the closed loop, :class:`aselib.control.mpc.MpcController` keeps the per-step data (q and the bound rows that move
+with u_{k-1}) in buffers updated in place and calls :meth:`DaqpQp.solve_prepared`, which skips the conversions and
+checks of :meth:`DaqpQp.solve` (the buffers are valid by construction).
+
+OSQP on the HALE Dryden case (notebook 03's "MPC with PE (bias)", 20 variables, 40 rows, Dryden seed 0): with OSQP's
+own adaptive-rho threshold (``adaptive_rho_tolerance`` = 5) step 853 ends "solved inaccurate" after the 4000
+iterations (primal residual 7.2e-7, dual 2.6e-5); seeds 2 and 3 fail the same way (steps 1346, 278), 3 of the 30
+Dryden closed loops (10 seeds, 3 MPCs). The cause is not conditioning: P has eigenvalues 100..10760 (condition 108).
+The QP's optimum there is a degenerate vertex, 20 active rows for 20 variables (the aileron at its position limit
+and the elevator at its rate limit over the whole control horizon) with multipliers up to 96 against moves of 0.17
+rad or less; ADMM's linear rate on such a vertex is sensitive to the step size rho. Rho was last updated at step
+851, to about 1.2 (OSQP's estimate then), while its estimate at step 853 is 3.4: a factor 2.7, inside the 5x band in
+which OSQP does not update rho, so the iterations crawl. The same QP solved alone from step 852's solution converges
+in 435 iterations; the run's history (the rho it carries) is what fails. Measured over the recorded QPs of that run:
+polishing does not help (still 4000 iterations; it needs a converged active set), a fixed rho fails 11 steps,
+``max_iter`` 20000 passes (4175 needed), no Ruiz scaling (``scaling`` = 0) passes with at most 455 iterations and
+``adaptive_rho_tolerance`` = 2 with at most 1845. The default here is the last one: it addresses the mechanism, and
+on the random 40-state plant of ``benchmarks/03_mpc_qp.py`` it leaves the iteration counts about as they were
+(medians 130 / 40 / 55 against 155 / 35 / 60 in its three cases), while ``scaling`` = 0 triples one of them. Over
+all 30 HALE Dryden closed loops OSQP then solves every step (at most 2045 iterations) and its inputs stay within
+4.4e-5 rad of DAQP's exact solutions (the test pins the failure and the agreement).
 """
 from __future__ import annotations
 
@@ -19,9 +41,11 @@ import osqp
 import scipy.sparse as sp
 
 #: OSQP settings used unless overridden: tolerances suited to control moves, no polishing (it costs a second
-#: factorisation per solve), warm start on. Adaptive rho is kept (it may refactor when rho changes a lot).
+#: factorisation per solve), warm start on. Adaptive rho is kept and updates rho whenever its estimate is more than 2x
+#: off (OSQP's own threshold is 5x; see the module docstring, "OSQP on the HALE Dryden case").
 DEFAULT_OSQP_SETTINGS = {"eps_abs": 1e-6, "eps_rel": 1e-6, "max_iter": 4000, "polishing": False,
-                         "warm_starting": True, "verbose": False, "check_termination": 5}
+                         "warm_starting": True, "verbose": False, "check_termination": 5,
+                         "adaptive_rho_tolerance": 2.0}
 
 
 class QpError(RuntimeError):
@@ -405,9 +429,23 @@ class DaqpQp:
         self._model.settings = settings
 
     @staticmethod
-    def _clip(b):
+    def clip_bounds(b) -> np.ndarray:
+        """Bounds as DAQP takes them: a new float array with entries beyond +-1e30 (DAQP's "no bound") clipped.
+
+        Parameters
+        ----------
+        b : array_like
+            Bounds, infinite entries allowed.
+
+        Returns
+        -------
+        numpy.ndarray
+            The clipped copy.
+        """
         # DAQP treats |b| >= 1e30 as no bound; keep infinities out of its arithmetic.
         return np.maximum(np.minimum(np.asarray(b, dtype=float), 1e30), -1e30)  # (cheaper than np.clip)
+
+    _clip = clip_bounds
 
     @property
     def settings(self) -> dict:
@@ -452,6 +490,51 @@ class DaqpQp:
                                       bupper=self._clip(self._u))
         else:
             flag = self._model.update(f=np.asarray(q, dtype=float))
+        if flag < 0:
+            raise QpError(f"DAQP update failed{' ' + context if context else ''}: exit flag {flag}")
+        x, _, flag, info = self._model.solve()
+        if flag <= 0:
+            where = f" {context}" if context else ""
+            raise QpError(f"DAQP did not solve the QP{where}: exit flag {flag} "
+                          f"({DAQP_EXITFLAGS.get(flag, 'see DAQP docs')}) after {info['iterations']} iterations")
+        self.last_multipliers = info["lam"]
+        return QpSolution(x, "solved" if flag == 1 else DAQP_EXITFLAGS.get(int(flag), str(flag)),
+                          int(info["iterations"]), float(info["solve_time"]))
+
+
+    def solve_prepared(self, q: np.ndarray, lower: np.ndarray | None = None, upper: np.ndarray | None = None, *,
+                       context: str = "") -> QpSolution:
+        """:meth:`solve` for a caller that keeps its data ready: the closed-loop step's lean path.
+
+        No conversion, copy or check: `q` and the bounds must be float64 arrays of the right sizes, the bounds
+        already clipped by :meth:`clip_bounds` and ordered (lower <= upper), as the caller guarantees by
+        construction (:class:`aselib.control.mpc.MpcController` keeps them in buffers updated in place). DAQP
+        copies the data into its workspace, so the caller may overwrite its buffers afterwards. The stored bounds
+        of :meth:`solve` are not updated.
+
+        Parameters
+        ----------
+        q : numpy.ndarray, shape (n,)
+            Linear term.
+        lower, upper : numpy.ndarray, shape (m,), optional
+            New clipped bounds, both or neither; the workspace's are kept when None.
+        context : str, optional
+            Text added to the error message.
+
+        Returns
+        -------
+        QpSolution
+            As :meth:`solve`.
+
+        Raises
+        ------
+        QpError
+            If the DAQP update fails or DAQP does not report success.
+        """
+        if lower is None:
+            flag = self._model.update(f=q)
+        else:
+            flag = self._model.update(f=q, blower=lower, bupper=upper)
         if flag < 0:
             raise QpError(f"DAQP update failed{' ' + context if context else ''}: exit flag {flag}")
         x, _, flag, info = self._model.solve()
