@@ -156,6 +156,9 @@ class FlexibleAircraftBase:
         self.nx = at + self.ns * self.N
         self.nu = self.nc + 1
         self._inflow_A_inv = np.linalg.inv(aero.inflow.A)
+        # strips that pitch about another axis than w_x (w_x + t w_y, aselib.aircraft.bwb.peers.FlowNormalStrips)
+        # state t per strip; their inflow forcing takes the acceleration about that axis
+        self._pitch_axis_slope = np.asarray(getattr(aero, "pitch_axis_slope", np.zeros(aero.n_strips)), float)
         self._ms = beam._mass_stations
         self._Mb = beam._Mb[self._ms]
         self._K = beam.stiffness_matrix[np.ix_(self.free, self.free)]
@@ -315,7 +318,7 @@ class FlexibleAircraftBase:
         Mtot = M + _gram(Jst, self.Ma @ Jst)
         zd = np.linalg.solve(Mtot, Q[..., None])[..., 0]         # LAPACK gesv: no condition estimate per call
         acc = (Jst @ zd[:, None, :, None])[..., 0] + extra
-        force = aero.inflow_forcing(urel, wrel, acc[..., 2], acc[..., 3])
+        force = aero.inflow_forcing(urel, wrel, acc[..., 2], acc[..., 3] + self._pitch_axis_slope * acc[..., 4])
         rl = -(urel[..., 1] / aero.b)[..., None] * lam + force[..., None] * aero.inflow.c
         lamd = np.einsum("ij,bkj->bki", self._inflow_A_inv, rl).reshape(Bn, ns * N)
         xdot = np.concatenate([qd, zd, self.kinematic_rates(x, beta, Rb), lamd], axis=1)
