@@ -80,6 +80,11 @@ calibration_search_speeds = [110.0, 135.0, 160.0, 185.0, 210.0]   # grid (m/s) o
 calibration_xtol = 0.2                # m/s, refinement of each instability speed
 target_instability_speed = 112.0      # m/s (thesis sec. 2.1.6)
 validation_search_speeds = [100.0, 125.0, 150.0]  # m/s, sea-level grid of the UM/NAST validation point
+peer_gap_cases = ["baseline", "inflow_6", "inflow_8", "damping_3e-5", "damping_umnast", "no_gravity",
+                  "section_coefficients", "flow_normal_pitch", "flow_normal", "flow_normal+inflow_6",
+                  "flow_normal+damping_umnast", "flow_normal+inflow_6+damping_umnast"]   # peers.GAP_CASES
+peer_gap_search_speeds = [100.0, 125.0, 150.0, 175.0]   # m/s, grid of the gap study
+peer_trim_speeds = [80.0, 100.0, 130.0, 160.0]           # m/s, trims compared with UM/NAST's
 sensitivity_cases = [["outer_elevon"], ["prandtl_glauert"], ["chord_normal"],   # one assumption changed per case
                      ["cm0_zero"], ["sea_level", "prandtl_glauert"]]   # (~10 s each; names of variants.CHANGES)
 sea_level_changes = ["sea_level", "chord_normal"]  # scenario 'sea_level' (see the scenario's section for the chord)
@@ -265,8 +270,10 @@ print(f"factor used: {factor:g}; instability speed {U_f:.1f} m/s at {w_f:.1f} ra
 # modes stay damped to 160 m/s, so a symmetric model can show the first instability). AeroBeams.jl finds
 # **132.5 m/s** in the versions that read the chord streamwise (documentation page `BWBflutter`) and **118.1 m/s**,
 # 47.9 rad/s, in the later versions that read it normal to the beam (example `eigenAeroelastic/BWBflutter.jl`, which
-# reports the 14 % gap to UM/NAST). Both AeroBeams versions apply a Prandtl-Glauert lift slope 2 pi / beta
-# (`BWBAirfoil`); ours is 2 pi unless the case says otherwise. We compute the same point under both readings.
+# reports the 14 % gap to UM/NAST). AeroBeams' BWB aerofoil has the lift slope 2 pi / beta, but `create_BWB` updates
+# it with the flight Mach number only when asked (`updateAirfoilParameters`, default false, not set in the
+# documented example), so its 132.5 m/s rests on the aerofoil built at Mach 0: 2 pi, as ours. We compute the same
+# point under both readings.
 
 # %%
 U_sl, w_sl = ff.instability_speed_search(build(1.0, ModelSettings(0.0, n_inflow=n_inflow,
@@ -279,7 +286,7 @@ PEERS = {"AeroBeams.jl, chord streamwise (documented example)": 132.5, "UM/NAST 
 pct = lambda ours, ref: f"{100 * (ours / ref - 1):+.1f} %"
 out.result("bwb.validation.sea_level_instability_speed", U_sl, "m/s",
            note=f"factor 1, sea level, chord streamwise (the default): AeroBeams.jl 132.5 m/s ({pct(U_sl, 132.5)}), "
-                f"UM/NAST 137.7 m/s ({pct(U_sl, 137.7)}); our lift slope 2 pi, AeroBeams' 2 pi / beta")
+                f"UM/NAST 137.7 m/s ({pct(U_sl, 137.7)}); lift slope 2 pi in ours and in AeroBeams' example")
 out.result("bwb.validation.sea_level_instability_frequency", w_sl, "rad/s",
            note="critical root; UM/NAST 47.5 rad/s, AeroBeams 47.9 rad/s")
 out.result("bwb.validation.sea_level_instability_speed.chord_normal", U_sl_n, "m/s",
@@ -294,6 +301,124 @@ out.table("peers_sea_level", ["reading of the tabulated chord", "ours (m/s)", "o
           caption="Sea-level instability of the baseline BWB (factor 1) against the two codes with the same data")
 print(f"sea level, factor 1: streamwise {U_sl:.1f} m/s at {w_sl:.1f} rad/s, normal {U_sl_n:.1f} m/s; "
       f"{time.perf_counter() - clock:.1f} s so far")
+
+# %% [markdown]
+# ### The remaining gap to UM/NAST, difference by difference
+# With the streamwise chord ours is 0.8 % below AeroBeams.jl and 4.5 % below UM/NAST. What the peers publish fixes
+# part of the comparison before any run (`data/09_bwb_lqr_peers.yaml`, `aselib.aircraft.bwb.peers`):
+# * **Both numbers are interpolations on 5 m/s grids.** UM/NAST's 137.7 m/s is the linear interpolation of its
+#   critical mode's real part between 135 m/s (-0.99 1/s) and 140 m/s (+0.87 1/s), a jump after a nearly flat
+#   curve (-0.65 at 100 m/s): its table establishes only the bracket 135-140 m/s. AeroBeams.jl's "approximately
+#   132.5 m/s" comes from a 30:5:150 m/s sweep.
+# * **UM/NAST has structural damping, five times ours.** Its antisymmetric 13.8 Hz mode has the same real part,
+#   -1.894 1/s, from 30 to 120 m/s (no aerodynamic damping): a stiffness-proportional damping C = c K with
+#   c = 5.0e-4 s (the 7.9 Hz mode at 30 m/s gives the same). Ours is 1e-4 s; AeroBeams' example sets none.
+# * **Lift slope**: 2 pi in AeroBeams' example (cell above); Su & Cesnik's "2 pi with compressibility" would
+#   lower UM/NAST's speed, not raise it (ours with Prandtl-Glauert: sensitivity table).
+# * **The section of a swept member, beyond the chord.** AeroBeams.jl (the versions read) resolves each strip's
+#   velocities in a basis W, the beam basis yawed by the sweep, so the section pitches about the axis normal to the
+#   flight direction: a swept wing's bending-slope rate pitches it, its moment acts about that axis, and cm0, the
+#   elevon and cd0 multiply the streamwise section's dynamic pressure and chord. Our strips pitch about the beam
+#   axis (`peers.FlowNormalStrips` is the other formulation, same lift, apparent mass and reduced time otherwise).
+#
+# Each difference is tested alone on the sea-level baseline (factor 1), then the streamwise-section formulation
+# with the others; the trim (body angle = root angle of attack, elevon) is compared with UM/NAST's trim table.
+
+# %%
+from aselib.aircraft.bwb import peers
+from aselib.pipeline.sweep import map_cases
+
+PEER = peers.load_peer_data(DATA_DIR / "09_bwb_lqr_peers.yaml")
+um_cross = PEER.umnast_crossing()
+c_umnast = PEER.umnast_structural_damping()[PEER.speeds <= 120.0]
+out.result("bwb.validation.peers.umnast_crossing_low", um_cross.low, "m/s",
+           note=f"UM/NAST's table: critical mode still damped here; its {PEER.umnast_speed:g} m/s is the linear "
+                f"interpolation ({um_cross.speed:.2f} m/s recomputed) up to {um_cross.high:g} m/s, unstable there")
+out.result("bwb.validation.peers.umnast_crossing_high", um_cross.high, "m/s", note="first unstable sample of UM/NAST")
+out.result("bwb.validation.peers.umnast_structural_damping", float(np.median(c_umnast)), "s",
+           note=f"c of C = c K implied by UM/NAST's 13.8 Hz antisymmetric mode, 30-120 m/s ({c_umnast.min():.3g}-"
+                f"{c_umnast.max():.3g} s); ours {structural_damping_s:g} s")
+SEA_BASE = ModelSettings(0.0, n_inflow=n_inflow, stiffness_damping=structural_damping_s)
+GAP = {r.name: r for r in map_cases(peers.gap_case_instability,
+                                    [(name, SEA_BASE, DATA, peer_gap_search_speeds, calibration_xtol, 130.0)
+                                     for name in peer_gap_cases])}
+gap_base = GAP["baseline"].speed
+um_aoa, um_elev = (float(np.interp(130.0, PEER.speeds, v)) for v in (PEER.trim_aoa_deg, PEER.trim_elevon_deg))
+rows = []
+for name, r in GAP.items():
+    share = (r.speed - gap_base) / (PEER.umnast_speed - gap_base)
+    rows.append([peers.GAP_CASES[name].description, r.speed, r.frequency, r.speed - gap_base, 100 * share,
+                 pct(r.speed, PEER.umnast_speed), pct(r.speed, PEER.aerobeams_speed), r.trim_aoa_deg,
+                 r.trim_elevon_deg])
+    out.result("bwb.validation.gap." + name.replace("+", "_with_").replace("-", "_"), r.speed, "m/s",
+               note=f"{peers.GAP_CASES[name].description}: {r.speed - gap_base:+.1f} m/s on the baseline, "
+                    f"{100 * share:+.0f} % of the gap to UM/NAST; {r.frequency:.1f} rad/s; vs UM/NAST "
+                    f"{pct(r.speed, PEER.umnast_speed)} (bracket {um_cross.low:g}-{um_cross.high:g} m/s), vs "
+                    f"AeroBeams.jl {pct(r.speed, PEER.aerobeams_speed)}")
+rows.append(["UM/NAST 2024 (interpolated; bracket 135-140 m/s)", PEER.umnast_speed, PEER.umnast_frequency, "", "",
+             "", "", um_aoa, um_elev])
+rows.append(["AeroBeams.jl, streamwise chord (5 m/s grid)", PEER.aerobeams_speed, "", "", "", "", "", "", ""])
+out.table("peers_gap", ["case (sea level, factor 1)", "instability (m/s)", "frequency (rad/s)",
+                        "change (m/s)", "share of the gap to UM/NAST (%)", "vs UM/NAST", "vs AeroBeams.jl",
+                        "trim AoA at 130 m/s (deg)", "trim elevon at 130 m/s (deg)"], rows,
+          caption="Each modelling difference tested against the peers (sea level, wing EI_flat factor 1)")
+fn = GAP.get("flow_normal")
+if fn is not None:
+    out.result("bwb.validation.sea_level_instability_speed.flow_normal", fn.speed, "m/s",
+               note=f"AeroBeams.jl's streamwise section (pitch about the flow-normal axis, streamwise coefficients): "
+                    f"UM/NAST {pct(fn.speed, PEER.umnast_speed)}, AeroBeams.jl {pct(fn.speed, PEER.aerobeams_speed)}")
+# the trim against UM/NAST's table, ours (beam-normal strips) and the streamwise section
+models = {"ours": build(1.0, SEA_BASE), "streamwise section": peers.build_variant(SEA_BASE, DATA)}
+trim_rows, start = [], {k: None for k in models}
+for U in peer_trim_speeds[::-1]:
+    row = [U, float(np.interp(U, PEER.speeds, PEER.trim_aoa_deg)), float(np.interp(U, PEER.speeds,
+                                                                                  PEER.trim_elevon_deg))]
+    for k, m in models.items():
+        start[k] = m.trim(U, start=start[k])
+        row += [np.degrees(start[k].theta), np.degrees(start[k].controls[0])]
+    trim_rows.append(row)
+out.table("peers_trim", ["speed (m/s)", "UM/NAST AoA (deg)", "UM/NAST elevon (deg)", "ours AoA (deg)",
+                         "ours elevon (deg)", "streamwise section AoA (deg)", "streamwise section elevon (deg)"],
+          trim_rows[::-1], caption="Sea-level trim against UM/NAST's (root angle of attack = body angle, elevon)")
+# ours read as UM/NAST's table is read: the growth of the 40-60 rad/s roots on its 5 m/s grid, interpolated
+um_like = peers.GAP_CASES["flow_normal+damping_umnast"].build(SEA_BASE, DATA)
+grid = [U for U in PEER.speeds if 125.0 <= U <= 145.0]
+growth, start = [], None
+for U in grid:
+    start = um_like.trim(U, start=start)
+    r = um_like.linearize(start).eigenvalues()
+    growth.append(float(r.real[(np.abs(r.imag) > 40.0) & (np.abs(r.imag) < 60.0)].max()))
+ours_grid = peers.crossing_bracket(grid, growth)
+out.result("bwb.validation.gap.umnast_grid_crossing", ours_grid.speed, "m/s",
+           note=f"streamwise section and UM/NAST's damping, sampled at UM/NAST's speeds {grid[0]:g}-{grid[-1]:g} m/s "
+                f"and interpolated as its 137.7 m/s is: {pct(ours_grid.speed, PEER.umnast_speed)}; bracket "
+                f"{ours_grid.low:g}-{ours_grid.high:g} m/s as UM/NAST's; growth (1/s) "
+                + ", ".join(f"{g:+.2f} at {U:g}" for U, g in zip(grid, growth)))
+print(f"gap study: {len(GAP)} cases; {time.perf_counter() - clock:.1f} s so far")
+
+# %% [markdown]
+# **What closes the gap.** AeroBeams.jl's streamwise section (`flow_normal`: pitch about the flow-normal axis and
+# the streamwise section's coefficients) moves the baseline from 131.5 to 136.0 m/s, 1.2 % below UM/NAST, at
+# 48.1 rad/s (UM/NAST 47.5), and puts our trim onto UM/NAST's (table `peers_trim`): the root angle of attack within
+# 0.03 deg and the elevon within 0.2 deg at 80-160 m/s, where the beam-normal strips are 0.15-0.4 deg and up to
+# 1.1 deg off. Of its two halves, the pitch axis gives the speed (136.3 m/s) but not the trim, the coefficients the elevon
+# but not the speed (130.7 m/s): both are needed. UM/NAST's trim thus says it formulates the swept section as
+# AeroBeams.jl does, which our beam-normal strips (Chiego's w frame) do not. With it, UM/NAST's own structural
+# damping (5.0e-4 s) gives 136.6 m/s at 47.7 rad/s, and our critical mode then has about UM/NAST's real parts at
+# its grid speeds (UM/NAST -0.99 1/s at 135 m/s, +0.87 at 140; ours in the note of
+# `bwb.validation.gap.umnast_grid_crossing`); read as UM/NAST's table is read, interpolated on its grid, ours
+# crosses at that row's value.
+# Six inflow states instead of four add about 1-2 m/s (Peters' truncation; 8 states 0.7 m/s on the baseline).
+# So the gap to UM/NAST is explained, to within UM/NAST's 135-140 m/s bracket, by the section formulation with its
+# damping. On the beam-normal baseline UM/NAST's damping is not a correction but a change of mechanism: the
+# baseline's crossing (a weakly destabilised 7.8 Hz mode, growth at most +0.36 1/s near 140 m/s) disappears, and a
+# 64 rad/s mode goes unstable at 146.4 m/s. Excluded as explanations: the inflow states alone (+1 m/s at most), the
+# lift slope (Prandtl-Glauert lowers it), the elements (16 wing elements: 131.5 m/s, run in this investigation),
+# the half model (the whole aircraft's antisymmetric roots stay damped at 125-135 m/s, run in this investigation),
+# gravity (both peers trim with it; without it ours is 136.0 m/s by a different trim). Not explained: AeroBeams.jl's
+# own 132.5 m/s. The same section formulation puts ours 2.6 % above it, outside its 130-135 m/s grid interval, and
+# the differences left between the two (its two-state Wagner indicial aerodynamics, close to Peters with 8 states
+# here, and no structural damping) move ours by about 1 m/s each, not 3.5 m/s.
 
 # %% [markdown]
 # **Sensitivity experiments** (factor 1 unless stated, 6096 m unless stated; first oscillatory root with
