@@ -64,8 +64,8 @@ aerobeams:
     note: 'chord read streamwise (create_BWB: c = 0.54864 m, sweep from the key points, loads
       1/2 rho U^2 c cos^2(sweep) in a basis W yawed by the sweep); Indicial (two-state Wagner) unsteady aerodynamics;
       create_BWB called without updateAirfoilParameters, whose default there is false, so the lift slope is the
-      BWBAirfoil value built at Mach 0 (bounded to 0.01): 2 pi / sqrt(1 - 0.01^2), i.e. 2 pi; no structural damping
-      set; whole aircraft on light springs (1e-2)'
+      BWBAirfoil value built at Mach 0 (bounded to 0.01): 2 pi / sqrt(1 - 0.01^2), i.e. 2 pi; no structural damping set by
+      create_BWB or the example; whole aircraft on light springs (1e-2)'
   normal:
     flutter_speed: {value: 118.1, unit: m/s, source: 'AeroBeams.jl test/examples/eigenAeroelastic/BWBflutter.jl
         (commit 4762de86): "The lowest flutter speed is computed by AeroBeams at approximately 118.1 m/s, at a

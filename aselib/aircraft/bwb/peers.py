@@ -407,7 +407,7 @@ GAP_CASES: dict[str, GapCase] = {c.name: c for c in [
     GapCase("baseline", "ours: beam-normal section, Peters 4 states, damping 1e-4 s"),
     GapCase("inflow_6", "6 Peters inflow states (instead of 4)", settings=(("n_inflow", 6),)),
     GapCase("inflow_8", "8 Peters inflow states", settings=(("n_inflow", 8),)),
-    GapCase("damping_3e-5", "structural damping 3e-5 s (AeroBeams.jl sets none)",
+    GapCase("damping_3e-5", "structural damping 3e-5 s (AeroBeams.jl's example and create_BWB set none)",
             settings=(("stiffness_damping", 3e-5),)),
     GapCase("damping_umnast", "structural damping 5e-4 s (UM/NAST's, implied by its 13.8 Hz mode)",
             settings=(("stiffness_damping", 5e-4),)),
