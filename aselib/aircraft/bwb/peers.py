@@ -267,7 +267,15 @@ def build_variant(settings, data: dict, strips: type = FlowNormalStrips, **strip
 # ---------------------------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class PeerMode:
-    """One mode of a peer's eigenvalue table: frequency (Hz) and real part (1/s) at each speed."""
+    """One mode of a peer's eigenvalue table at each of its speeds.
+
+    Attributes
+    ----------
+    frequency_hz : numpy.ndarray
+        The mode's frequency at each speed, Hz.
+    real_part : numpy.ndarray
+        Its eigenvalue's real part at each speed, 1/s (positive: unstable).
+    """
 
     frequency_hz: np.ndarray
     real_part: np.ndarray
@@ -304,12 +312,24 @@ class PeerData:
     aerobeams_normal_speed: float
 
     def umnast_crossing(self) -> Crossing:
-        """The crossing of UM/NAST's critical mode on its own grid (:func:`crossing_bracket`)."""
+        """The crossing of UM/NAST's critical mode on its own grid (:func:`crossing_bracket`).
+
+        Returns
+        -------
+        Crossing
+            The two grid speeds bracketing the sign change and the straight-line interpolated speed.
+        """
         return crossing_bracket(self.speeds, self.modes["critical_7p9hz"].real_part)
 
     def umnast_structural_damping(self) -> np.ndarray:
         """The stiffness-proportional damping c (s) that UM/NAST's 13.8 Hz antisymmetric mode implies at each speed
-        (:func:`implied_stiffness_damping`; its real part does not change with speed)."""
+        (:func:`implied_stiffness_damping`; its real part does not change with speed).
+
+        Returns
+        -------
+        numpy.ndarray
+            c at each of UM/NAST's speeds, s.
+        """
         m = self.modes["antisymmetric_13p8hz"]
         return implied_stiffness_damping(m.frequency_hz, m.real_part)
 
@@ -430,7 +450,21 @@ GAP_CASES: dict[str, GapCase] = {c.name: c for c in [
 
 @dataclass(frozen=True)
 class GapResult:
-    """The sea-level instability of one :class:`GapCase` and its trim at a reference speed."""
+    """The sea-level instability of one :class:`GapCase` and its trim at a reference speed.
+
+    Attributes
+    ----------
+    name : str
+        The case's name.
+    speed : float
+        Its first instability speed at sea level, m/s.
+    frequency : float
+        The unstable mode's frequency there, rad/s.
+    trim_aoa_deg : float
+        Trim angle of attack at the reference speed, deg.
+    trim_elevon_deg : float
+        Trim elevon deflection at the reference speed, deg.
+    """
 
     name: str
     speed: float
