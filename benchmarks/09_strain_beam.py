@@ -1,6 +1,10 @@
 """Benchmark of the strain-based beam and strip aerodynamics (not a test): timings, ratios and hot spots.
 
-Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_strain_beam.py [--profile]
+Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_strain_beam.py [--profile] [--quick]
+
+--quick (under 30 s): only the headline, notebook 09's BWB in one closed-loop Dryden case (110 m/s, the notebook's
+2.5 ms step, its first 2 s) with the compiled residual (aselib.aircraft.bwb.compiled) and with the numpy
+reference, same run; the last line is `BWB one case at 2.5 ms: <number>x real time`.
 
 Times, on the Patil-Hodges-Cesnik HALE wing (16 m, 16 elements, 64 strains, 6 inflow states per strip):
   * the kinematics (frames and Jacobians at every station): the compiled kernel (aselib.structures._strain_kernels) against
@@ -167,7 +171,12 @@ def bwb_simulation(profile: bool = False):
     t_ref = best_of(lambda: model.beam.kinematics_reference(batch), repeat=5, number=20)
     print(f"  kinematics of 3 strain vectors ({model.beam.n_stations} stations): compiled {t_kin * 1e3:.3f} ms, "
           f"numpy reference {t_ref * 1e3:.3f} ms ({t_ref / t_kin:.1f}x)")
+    from aselib.aircraft.bwb.compiled import CompiledResidual
+    res = CompiledResidual(model)
+    t_comp = best_of(lambda: res.evaluate(xb, trim.u), repeat=5, number=20)
     t_eval = best_of(lambda: model.evaluate(xb[None], trim.u), repeat=5, number=20)
+    print(f"  residual, one state: compiled kernel {t_comp * 1e3:.3f} ms, numpy {t_eval * 1e3:.3f} ms "
+          f"({t_eval / t_comp:.1f}x)")
     t_eval12 = best_of(lambda: model.evaluate(np.repeat(xb[None], 12, axis=0), trim.u), repeat=5, number=5)
     print(f"  residual: {t_eval * 1e3:.2f} ms for one state, {t_eval12 * 1e3:.2f} ms for a batch of 12 "
           f"({12 * t_eval / t_eval12:.1f}x per state)")
@@ -212,5 +221,70 @@ def bwb_simulation(profile: bool = False):
           f"ratio {radau / ros2:.0f}x")
 
 
+def bwb_model():
+    """Notebook 09's headline model: data/09_bwb_lqr_model.yaml, wing EI_flat factor 3, 4 inflow states."""
+    from pathlib import Path
+
+    from aselib.aircraft.bwb import flight as ff
+
+    path = Path(__file__).resolve().parent.parent / "data" / "09_bwb_lqr_model.yaml"
+    return ff.SymmetricFlexibleAircraft.from_yaml(path, 6096.0, n_inflow=4, flat_bending_factor=3.0,
+                                                  stiffness_damping=1e-4)
+
+
+def quick(seconds: float = 2.0, profile: bool = False):
+    """The headline: one closed-loop Dryden case at h = 2.5 ms, compiled residual against the numpy reference."""
+    from aselib.aircraft.bwb import flight as ff
+    from aselib.aircraft.bwb.compiled import CompiledResidual
+    from aselib.aircraft.bwb.simulation import GustCase, simulate
+    from aselib.dynamics.gusts import dryden_scales
+
+    model = bwb_model()
+    res = CompiledResidual(model)
+    t0 = time.perf_counter()
+    trim = model.trim(110.0)
+    lin = ff.LinearModel(*res.jacobians(trim.x, trim.u), trim, dict(model.index))
+    lqr = ff.strain_lqr(lin, 0.01, 0.1, np.radians(10.0))
+    print(f"BWB ({model.nx} states): trim + linearisation (compiled Jacobians) at 110 m/s "
+          f"{time.perf_counter() - t0:.2f} s")
+    xb = trim.x.copy()
+    xb[model.index["qd"]] += 0.01
+    t_c = best_of(lambda: res.evaluate(xb, trim.u), repeat=5, number=20)
+    t_n = best_of(lambda: model.evaluate(xb[None], trim.u), repeat=5, number=20)
+    t_jc = best_of(lambda: res.jacobians(xb, trim.u, gust=False), repeat=2)
+    t_jn = best_of(lambda: model.jacobians(xb, trim.u, gust=False), repeat=2)
+    print(f"  residual, one state: compiled {t_c * 1e3:.3f} ms, numpy {t_n * 1e3:.3f} ms ({t_n / t_c:.1f}x); "
+          f"Jacobian (A, B): compiled {t_jc * 1e3:.1f} ms, numpy {t_jn * 1e3:.1f} ms ({t_jn / t_jc:.1f}x)")
+    t = np.arange(0.0, seconds + 1.25e-3, 0.0025)
+    wg, wgd = ff.dryden_gust_inputs(model, trim, t, 6.0, dryden_scales(6096.0, severity="moderate").L_w, 9,
+                                    smoothing_time=0.549 / 110.0)
+    case = GustCase(lin, lqr, wg, wgd, name="dryden 110 m/s cl")
+    wall, runs = {}, {}
+    for residual in ("numpy", "compiled"):
+        prof = cProfile.Profile() if profile and residual == "compiled" else None
+        t0 = time.perf_counter()
+        if prof:
+            prof.enable()
+        runs[residual] = simulate(model, [case], t, residual=residual)[0]
+        if prof:
+            prof.disable()
+        wall[residual] = time.perf_counter() - t0
+        print(f"  {residual:8s} residual: {seconds:g} s of the Dryden case in {wall[residual]:.2f} s "
+              f"({runs[residual].jacobian_refreshes} Jacobian refreshes)")
+        if prof:
+            stream = io.StringIO()
+            pstats.Stats(prof, stream=stream).sort_stats("tottime").print_stats(12)
+            print(stream.getvalue())
+    gap = max(float(np.max(np.abs(runs["compiled"].y[k] - runs["numpy"].y[k])) / np.max(np.abs(runs["numpy"].y[k])))
+              for k in runs["numpy"].y)
+    print(f"  outputs of the two runs: largest difference / peak {gap:.1e}; compiled run "
+          f"{wall['numpy'] / wall['compiled']:.1f}x faster than the numpy residual")
+    print(f"BWB one case at 2.5 ms: {seconds / wall['compiled']:.2f}x real time "
+          f"(numpy residual {seconds / wall['numpy']:.2f}x, ratio {wall['numpy'] / wall['compiled']:.1f}x)")
+
+
 if __name__ == "__main__":
-    main(profile="--profile" in sys.argv)
+    if "--quick" in sys.argv:
+        quick(profile="--profile" in sys.argv)
+    else:
+        main(profile="--profile" in sys.argv)

@@ -196,3 +196,96 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
                         for r in range(6):
                             acc += Ad[i, r] * cols[r, c]
                         J_out[bi, k, i, col] = acc
+
+
+@njit(cache=True)
+def station_twists(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series,
+                   limit, eta_out):
+    """Fill eta_out (B, n_st, 6) with the body twists J(eps) (eps_dot, beta) of the stations, without forming J.
+
+    rates (B, 4 n_el) are the strain rates (zero for a strain left out of J), base_twist (B, 6) the base frame's
+    body twist (zero in the components that are not free). The same closed forms as station_kinematics, summed
+    before the adjoint: eta = Ad_{H^-1} (sum over ancestors of Z_e eps_dot_e + Ad_{H_start} J_l(s xi) S s
+    eps_dot_el + beta), a few 6-vectors per station instead of the columns of J (for the strain-rate derivative
+    of the Jacobians along eps_dot, which needs J(eps +- h eps_dot) only through these products)."""
+    n_batch, n_el = eps.shape[0], elem_length.shape[0]
+    n_st = st_elem.shape[0]
+    dt = eta_out.dtype
+    xi = np.zeros((n_el, 6), dtype=dt)
+    H_start = np.zeros((n_el, 4, 4), dtype=dt)
+    H_end = np.zeros((n_el, 4, 4), dtype=dt)
+    Zr = np.zeros((n_el, 6), dtype=dt)            # Z_e eps_dot_e: the base-frame twist element e's rates give
+    Vs = np.zeros((n_el, 6), dtype=dt)            # sum over the ancestors of each element
+    E = np.zeros((4, 4), dtype=dt)
+    T = np.zeros((6, 6), dtype=dt)
+    Ad_start = np.zeros((n_el, 6, 6), dtype=dt)
+    Ad = np.zeros((6, 6), dtype=dt)
+    Hs = np.zeros((4, 4), dtype=dt)
+    sr = np.zeros(6, dtype=dt)
+    tr = np.zeros(6, dtype=dt)
+    V = np.zeros(6, dtype=dt)
+    work = np.zeros((9, 3, 3), dtype=dt)
+    for bi in range(n_batch):
+        for el in range(n_el):
+            xi[el, 0] = 1.0 + eps[bi, 4 * el]
+            xi[el, 1] = 0.0
+            xi[el, 2] = 0.0
+            for c in range(1, 4):
+                xi[el, 2 + c] = eps[bi, 4 * el + c]
+        for el in range(n_el):
+            p = parent[el]
+            if p < 0:
+                H_start[el] = G[el]
+            elif parent_at_end[el]:
+                _mm(H_end[p], G[el], H_start[el])
+            else:
+                _mm(H_start[p], G[el], H_start[el])
+            _exp_and_tangent(xi[el], elem_length[el], series, limit, E, T, work)
+            _mm(H_start[el], E, H_end[el])
+            _adjoint(H_start[el], Ad_start[el], False, work[8])
+            # Z_e r_e = L Ad_start T(L xi) S r_e
+            for i in range(6):
+                sr[i] = 0.0 * xi[0, 0]
+            for c in range(4):
+                sr[_STRAIN_ROWS[c]] = rates[bi, 4 * el + c]
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for r in range(6):
+                    acc += T[i, r] * sr[r]
+                tr[i] = acc
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for r in range(6):
+                    acc += Ad_start[el, i, r] * tr[r]
+                Zr[el, i] = elem_length[el] * acc
+        for el in range(n_el):
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for e2 in range(n_el):
+                    if ancestors[el, e2]:
+                        acc += Zr[e2, i]
+                Vs[el, i] = acc
+        for k in range(n_st):
+            el, s = st_elem[k], st_s[k]
+            _exp_and_tangent(xi[el], s, series, limit, E, T, work)
+            _mm(H_start[el], E, Hs)
+            for i in range(6):
+                sr[i] = 0.0 * xi[0, 0]
+            for c in range(4):
+                sr[_STRAIN_ROWS[c]] = rates[bi, 4 * el + c]
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for r in range(6):
+                    acc += T[i, r] * sr[r]
+                tr[i] = acc
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for r in range(6):
+                    acc += Ad_start[el, i, r] * tr[r]
+                V[i] = Vs[el, i] + s * acc
+            _adjoint(Hs, Ad, True, work[8])
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for r in range(6):
+                    acc += Ad[i, r] * (V[r] + base_twist[bi, r])
+                eta_out[bi, k, i] = acc

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from aselib.dynamics.divergence import SimulationDiverged
+from aselib.aircraft.bwb.compiled import RESIDUALS, CompiledResidual
 from aselib.aircraft.bwb.flight import FlexibleAircraftBase, LinearModel, StrainLQR, closed_loop_matrix, servo_loop_matrix
 from aselib.dynamics.stiff_integration import ros2_step, step_inverse
 
@@ -119,7 +120,7 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
              actuator_time: float = 0.02, max_pitch: float = np.radians(120.0), max_strain: float = 2.0,
              refresh_pitch: float = np.radians(10.0), refresh_strain: float = 0.05,
              refresh_strain_closed_loop: float = 0.05, on_divergence: str = "raise",
-             progress=None) -> list[NonlinearResponse]:
+             progress=None, residual: str = "compiled") -> list[NonlinearResponse]:
     """Simulate the GustCase list on the uniform grid t (s) in one batch; returns one NonlinearResponse per case.
 
     Integration: the ROS2 W-method (stiff_integration.ros2_step), two evaluations per step and no iteration, on the
@@ -163,6 +164,10 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
         ``"raise"``.
     progress : callable, optional
         ``progress(k, n_steps)``, called every 10 % of the run.
+    residual : {"compiled", "numpy"}, optional
+        How the model and its Jacobians are evaluated: by the compiled kernel
+        (aselib.aircraft.bwb.compiled.CompiledResidual, the default) or by the model's numpy ``evaluate`` and
+        ``jacobians``, the reference (the same equations; the two agree to round-off). Default ``"compiled"``.
 
     Returns
     -------
@@ -172,7 +177,7 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
     Raises
     ------
     ValueError
-        For an unknown `on_divergence`, a non-positive control limit or actuator time, no cases, a time grid that
+        For an unknown `on_divergence` or `residual`, a non-positive control limit or actuator time, no cases, a time grid that
         is not uniform and increasing with at least two times, a linear model of the wrong size, or a gust array
         of the wrong shape.
     aselib.dynamics.divergence.SimulationDiverged
@@ -181,6 +186,9 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
     """
     if on_divergence not in ("raise", "stop"):
         raise ValueError(f"on_divergence must be 'raise' or 'stop', got {on_divergence!r}")
+    if residual not in RESIDUALS:
+        raise ValueError(f"residual must be one of {RESIDUALS}, got {residual!r}")
+    evaluator = CompiledResidual(model) if residual == "compiled" else model
     for nm, v in (("control_limit", control_limit), ("actuator_time", actuator_time)):
         if not (np.isfinite(v) and v > 0):
             raise ValueError(f"{nm} must be positive, got {v}")
@@ -232,14 +240,14 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
         U = UT[rows].copy()
         U[:, :nc] += Xa[:, nx:]
         evaluations[rows] += 1
-        xdot = model.evaluate(Xa[:, :nx], U, WG[rows, k], WGD[rows, k])[0]
+        xdot = evaluator.evaluate(Xa[:, :nx], U, WG[rows, k], WGD[rows, k])[0]
         cmd, _ = command(Xa, rows)
         return np.concatenate([xdot, (cmd - Xa[:, nx:]) / actuator_time], axis=1)
 
     def refresh(i, xa):
         U = UT[i].copy()
         U[:nc] += xa[nx:]
-        A, Bm, _, _ = model.jacobians(xa[:nx], U, gust=False)
+        A, Bm, _, _ = evaluator.jacobians(xa[:nx], U, gust=False)
         _, clipped = command(xa[None], [i])
         Ki = np.where(clipped[0][:, None], 0.0, K[i])     # a clipped command does not respond
         inverses[i] = step_inverse(servo_loop_matrix(A, Bm[:, :nc], Ki, actuator_time), h)

@@ -1,0 +1,198 @@
+"""The flexible aircraft's residual as one compiled kernel: same equations as FlexibleAircraftBase.evaluate, faster.
+
+aselib.aircraft.bwb.flight.FlexibleAircraftBase.evaluate is the readable numpy statement of the equations of motion
+(thesis, Chiego, eq. 2.6-2.14) and stays the reference; CompiledResidual evaluates the same x_dot and generalised
+force Q by the numba kernel aselib.aircraft.bwb._flight_kernels.flight_residual, and its complex-step Jacobians by
+the kernel's complex specialisation in one call. On notebook 09's BWB (115 states) the numpy residual spends most of
+its time in the overhead of some hundred small array operations around the compiled kinematics
+(benchmarks/09_strain_beam.py measures both in the same run). tests/aircraft/bwb/test_compiled.py checks the two to
+round-off on random states (real and complex) and on a short closed-loop simulation.
+
+Set-up: ``python -m aselib.aircraft.bwb.compiled`` compiles and caches the kernel (``./ase.sh setup`` runs it).
+"""
+from __future__ import annotations
+
+import glob
+import os
+import sys
+import time
+
+import numpy as np
+
+from aselib.aircraft.bwb import flight
+from aselib.aircraft.bwb._flight_kernels import flight_residual
+from aselib.aircraft.bwb.flight import FlexibleAircraftBase
+from aselib.structures import strain_beam
+from aselib.structures.strain_beam import COMPLEX_STEP
+
+#: the residual implementations aselib.aircraft.bwb.simulation.simulate can use
+RESIDUALS = ("compiled", "numpy")
+
+
+class CompiledResidual:
+    """The residual of a FlexibleAircraftBase model (half or whole aircraft) by the compiled kernel.
+
+    Parameters
+    ----------
+    model : aselib.aircraft.bwb.flight.FlexibleAircraftBase
+        The model; its arrays are copied at construction (a later change of the model is not seen).
+
+    Raises
+    ------
+    TypeError
+        If `model` is not a FlexibleAircraftBase.
+    """
+
+    def __init__(self, model: FlexibleAircraftBase):
+        if not isinstance(model, FlexibleAircraftBase):
+            raise TypeError(f"CompiledResidual needs a FlexibleAircraftBase model, got {type(model).__name__}")
+        self.model = model
+        beam, aero = model.beam, model.aero
+        nz = model.nf + model.nrb
+        stations = np.concatenate([model._ms, aero.stations]).astype(np.int64)
+        self._mass_pos = np.arange(len(model._ms), dtype=np.int64)
+        self._strip_pos = len(model._ms) + np.arange(aero.n_strips, dtype=np.int64)
+        columns, base = beam._jacobian_columns(model.free, model._rb)
+        # the columns a station's Jacobian can have: strains of its own element and of its ancestors, then B's
+        st_elem = beam.st_elem[stations].astype(np.int64)
+        cols = np.full((len(stations), nz), -1, dtype=np.int64)
+        ncols = np.zeros(len(stations), dtype=np.int64)
+        for p, el in enumerate(st_elem):
+            moving = [e2 for e2 in range(beam.n_elements) if e2 == el or beam._anc[el, e2]]
+            c = sorted(int(columns[4 * e2 + k]) for e2 in moving for k in range(4) if columns[4 * e2 + k] >= 0)
+            c += list(range(nz - len(base), nz))
+            cols[p, :len(c)] = c
+            ncols[p] = len(c)
+        flap = np.full(aero.n_strips, -1, dtype=np.int64)
+        on = aero.flap_id >= 0
+        flap[on] = np.asarray(model.flap_columns())[aero.flap_id[on]]
+        self._args = dict(
+            free=model.free.astype(np.int64), eps0=np.asarray(beam.eps0, float), n_rb=model.nrb,
+            elem_length=beam.elem_length, parent=beam._parent, parent_at_end=beam._parent_at_end,
+            ancestors=beam._anc, st_elem=st_elem, st_s=np.asarray(beam.st_s[stations], float),
+            columns=columns, base=base, st_cols=cols, st_ncols=ncols, mass_pos=self._mass_pos,
+            Mb=np.ascontiguousarray(model._Mb), strip_pos=self._strip_pos, Ma=np.ascontiguousarray(model.Ma),
+            K=np.ascontiguousarray(model._K), C=np.ascontiguousarray(model._C), thrust_row=model._thrust_row,
+            thrust_input=model.nc, g=model.g, strip_control=flap,
+            b=aero.b, d=aero.d, width=aero.width, cla=aero.cla, cm0=aero.cm0, cd0=aero.cd0, cl_d=aero.cl_d,
+            cm_d=aero.cm_d, cd_d=aero.cd_d, rho=float(model.rho), inflow_b=aero.inflow.b, inflow_c=aero.inflow.c,
+            inflow_A_inv=np.ascontiguousarray(model._inflow_A_inv), lam_start=model.index["lam"].start,
+            fd_step=flight._FD_STEP)
+        self._G = {np.dtype(float): np.ascontiguousarray(beam.elem_G, dtype=float),
+                   np.dtype(complex): np.ascontiguousarray(beam.elem_G, dtype=complex)}
+        self._series = (strain_beam._KERNEL_SERIES, strain_beam._SERIES_LIMIT)
+        self._kinematic = np.ones(model.nx, bool)      # the attitude entries, filled by the model's own rates
+        self._kinematic[:2 * model.nf + model.nrb] = False
+        self._kinematic[model.index["lam"]] = False
+
+    def evaluate(self, x, u, wg=None, wgd=None):
+        """x_dot (B, nx) and the generalised force Q (B, nf + nrb) for a batch of states, as
+        :meth:`aselib.aircraft.bwb.flight.FlexibleAircraftBase.evaluate` (complex-safe).
+
+        Parameters
+        ----------
+        x : array_like, shape (nx,) or (B, nx)
+            States.
+        u : array_like, shape (nu,) or (B, nu)
+            Inputs (controls, the model's thrust share).
+        wg, wgd : array_like, shape (ns,) or (B, ns), optional
+            Gust velocity per strip (inertial +z, m/s) and its rate (m/s^2); default zero.
+
+        Returns
+        -------
+        xdot : numpy.ndarray, shape (B, nx)
+            State derivatives.
+        Q : numpy.ndarray, shape (B, nf + nrb)
+            Generalised force on the strains and the free twist components of B.
+        """
+        m = self.model
+        x = np.atleast_2d(x)
+        Bn = x.shape[0]
+        ns = m.ns
+        dtype = np.result_type(x, u, float) if wg is None and wgd is None else np.result_type(x, u, wg, wgd, float)
+        dtype = np.dtype(complex) if np.issubdtype(dtype, np.complexfloating) else np.dtype(float)
+        X = np.ascontiguousarray(x, dtype=dtype)
+        U = np.ascontiguousarray(np.broadcast_to(np.asarray(u, dtype=dtype), (Bn, m.nu)))
+        WG = np.zeros((Bn, ns), dtype) if wg is None else \
+            np.ascontiguousarray(np.broadcast_to(np.asarray(wg, dtype=dtype), (Bn, ns)))
+        WGD = np.zeros((Bn, ns), dtype) if wgd is None else \
+            np.ascontiguousarray(np.broadcast_to(np.asarray(wgd, dtype=dtype), (Bn, ns)))
+        Rb = m.body_rotation(X)
+        up = np.ascontiguousarray(Rb[:, 2, :], dtype=dtype)
+        xdot = np.empty((Bn, m.nx), dtype)
+        Q = np.empty((Bn, m.nf + m.nrb), dtype)
+        a = self._args
+        flight_residual(
+            X, U, WG, WGD, up, a["free"], a["eps0"], a["n_rb"], a["elem_length"], a["parent"], a["parent_at_end"],
+            self._G[dtype], a["ancestors"], a["st_elem"], a["st_s"], self._series[0], self._series[1], a["columns"],
+            a["base"], a["st_cols"], a["st_ncols"], a["mass_pos"], a["Mb"], a["strip_pos"], a["Ma"], a["K"], a["C"],
+            a["thrust_row"], a["thrust_input"], a["g"], a["strip_control"], a["b"], a["d"], a["width"], a["cla"],
+            a["cm0"], a["cd0"], a["cl_d"], a["cm_d"], a["cd_d"], a["rho"], a["inflow_b"], a["inflow_c"],
+            a["inflow_A_inv"], a["lam_start"], a["fd_step"], xdot, Q)
+        xdot[:, self._kinematic] = m.kinematic_rates(X, X[:, m.index["beta"]], Rb)
+        return xdot, Q
+
+    def jacobians(self, x, u, gust: bool = True):
+        """(A, B, Bw, Bwd) = d x_dot / d (x, u, w_g, w_g_dot) at (x, u, 0, 0) by complex step (exact), all columns
+        in one call of the kernel; as :meth:`aselib.aircraft.bwb.flight.FlexibleAircraftBase.jacobians`.
+
+        Parameters
+        ----------
+        x : array_like, shape (nx,)
+            State.
+        u : array_like, shape (nu,)
+            Inputs.
+        gust : bool, optional
+            Also the gust columns Bw, Bwd; with False they are returned as None. Default True.
+
+        Returns
+        -------
+        A, B, Bw, Bwd : numpy.ndarray or None
+            Shapes (nx, nx), (nx, nu), (nx, ns), (nx, ns).
+        """
+        m = self.model
+        nx, nu, ns = m.nx, m.nu, m.ns
+        n_all = nx + nu + (2 * ns if gust else 0)
+        P = np.repeat(np.concatenate([np.asarray(x, float), np.asarray(u, float), np.zeros(2 * ns)])[None]
+                      .astype(complex), n_all, axis=0)
+        P[np.arange(n_all), np.arange(n_all)] += 1j * COMPLEX_STEP
+        a, b = nx, nx + nu
+        D = (self.evaluate(P[:, :a], P[:, a:b], P[:, b:b + ns], P[:, b + ns:])[0].imag / COMPLEX_STEP).T
+        if not gust:
+            return D[:, :a], D[:, a:b], None, None
+        return D[:, :a], D[:, a:b], D[:, b:b + ns], D[:, b + ns:]
+
+
+def compile_kernels() -> float:
+    """Compile (or load from numba's cache) the flight residual kernel for real and complex states.
+
+    numba keys its cache by the kernel's own file, not by the kinematics kernel it calls
+    (aselib.structures._strain_kernels): the set-up step therefore drops this kernel's cached machine code first
+    (it runs when either file has changed), so a stale copy cannot outlive a change of the kinematics. In a process
+    that has already loaded the kernel the cache is left alone.
+
+    Returns
+    -------
+    float
+        Wall-clock seconds taken, s.
+    """
+    from aselib.aircraft.bwb.variants import ModelSettings
+    from aselib.datafile import REPO_ROOT
+
+    start = time.perf_counter()
+    cache = os.path.join(os.path.dirname(sys.modules[flight_residual.__module__].__file__), "__pycache__")
+    if not flight_residual.signatures:        # a fresh process: nothing of the kernel loaded yet
+        for path in glob.glob(os.path.join(cache, "_flight_kernels.flight_residual-*")):
+            os.remove(path)
+    model = ModelSettings(6096.0, n_inflow=2).build(flight.load_model_data(REPO_ROOT / "data" / "09_bwb_lqr_model.yaml"))
+    res = CompiledResidual(model)
+    x = model.state(model.beam.eps0[model.free], 0.05, 100.0)
+    res.evaluate(x, np.zeros(model.nu))
+    res.evaluate(x + 1e-3, np.zeros(model.nu))                    # non-zero strain rates
+    res.evaluate(x + 1e-30j, np.zeros(model.nu))
+    return time.perf_counter() - start
+
+
+if __name__ == "__main__":
+    seconds = compile_kernels()
+    print(f"flight residual kernel ready ({seconds:.1f} s)", file=sys.stderr)

@@ -1,0 +1,123 @@
+"""The compiled residual (aselib.aircraft.bwb.compiled) against its numpy reference FlexibleAircraftBase.evaluate:
+random states (real and complex), both residual branches (with and without strain rates), the half and the whole
+aircraft, the complex-step Jacobians, and a short closed-loop Dryden simulation run both ways."""
+import numpy as np
+import pytest
+
+from aselib.aircraft.bwb import flight as ff
+from aselib.aircraft.bwb._flight_kernels import flight_residual
+from aselib.aircraft.bwb.compiled import CompiledResidual, compile_kernels
+from aselib.aircraft.bwb.simulation import GustCase, simulate
+from aselib.aircraft.bwb.whole_aircraft import FlexibleAircraft6DOF
+from aselib.datafile import DATA_DIR
+
+MODEL = DATA_DIR / "09_bwb_lqr_model.yaml"
+
+
+@pytest.fixture(scope="module")
+def bwb():
+    return ff.SymmetricFlexibleAircraft.from_yaml(MODEL, 6096.0, n_inflow=3, flat_bending_factor=3.0,
+                                                  stiffness_damping=1e-4)
+
+
+@pytest.fixture(scope="module")
+def trim(bwb):
+    return bwb.trim(110.0)
+
+
+def random_inputs(model, x0, u0, rng, B, rates=True):
+    X = x0 + 0.02 * rng.normal(size=(B, model.nx))
+    if not rates:
+        X[:, model.index["qd"]] = 0.0
+    U = u0 + 0.02 * rng.normal(size=(B, model.nu))
+    return X, U, 2.0 * rng.normal(size=(B, model.ns)), 20.0 * rng.normal(size=(B, model.ns))
+
+
+def assert_round_off(a, b, rtol=1e-10):
+    """Agreement to round-off: every entry within rtol of the largest entry of its column (state or force)."""
+    scale = np.max(np.abs(b), axis=0) + 1e-300
+    assert np.all(np.abs(a - b) <= rtol * scale), np.max(np.abs(a - b) / scale)
+
+
+@pytest.mark.parametrize("rates", [True, False])
+def test_compiled_residual_matches_numpy_on_random_states(bwb, trim, rates):
+    rng = np.random.default_rng(3)
+    X, U, wg, wgd = random_inputs(bwb, trim.x, trim.u, rng, 6, rates)
+    res = CompiledResidual(bwb)
+    xdot, Q = res.evaluate(X, U, wg, wgd)
+    xdot_ref, Q_ref = bwb.evaluate(X, U, wg, wgd)
+    assert_round_off(Q, Q_ref)
+    assert_round_off(xdot, xdot_ref)
+    # one state at a time gives the batch's rows (no coupling between batch members)
+    one = res.evaluate(X[2], U[2], wg[2], wgd[2])[0]
+    assert_round_off(one, xdot[2:3], 1e-13)
+
+
+def test_compiled_residual_matches_numpy_for_complex_states(bwb, trim):
+    rng = np.random.default_rng(4)
+    X, U, wg, wgd = random_inputs(bwb, trim.x, trim.u, rng, 4)
+    X = X + 1e-3j * rng.normal(size=X.shape)
+    xdot = CompiledResidual(bwb).evaluate(X, U, wg, wgd)[0]
+    xdot_ref = bwb.evaluate(X, U, wg, wgd)[0]
+    assert_round_off(xdot.real, xdot_ref.real)
+    assert_round_off(xdot.imag, xdot_ref.imag, 1e-8)
+
+
+def test_compiled_jacobians_match_the_numpy_linearisation(bwb, trim):
+    rng = np.random.default_rng(5)
+    x = trim.x + 0.01 * rng.normal(size=bwb.nx)
+    got = CompiledResidual(bwb).jacobians(x, trim.u)
+    ref = bwb.jacobians(x, trim.u)
+    for a, b in zip(got, ref):
+        assert_round_off(a, b, 1e-9)
+    A, B, Bw, Bwd = CompiledResidual(bwb).jacobians(x, trim.u, gust=False)
+    assert Bw is None and Bwd is None
+    assert np.array_equal(A, got[0]) and np.array_equal(B, got[1])
+
+
+def test_compiled_residual_of_the_whole_aircraft(trim):
+    whole = FlexibleAircraft6DOF.from_yaml(MODEL, 6096.0, n_inflow=2, stiffness_damping=1e-4)
+    tr = whole.trim(100.0)
+    rng = np.random.default_rng(6)
+    X, U, wg, wgd = random_inputs(whole, tr.x, tr.u, rng, 3)
+    xdot, Q = CompiledResidual(whole).evaluate(X, U, wg, wgd)
+    xdot_ref, Q_ref = whole.evaluate(X, U, wg, wgd)
+    assert_round_off(Q, Q_ref)
+    assert_round_off(xdot, xdot_ref)
+
+
+def test_a_closed_loop_dryden_simulation_agrees_with_the_numpy_residual(bwb, trim):
+    lin = bwb.linearize(trim)
+    lqr = ff.strain_lqr(lin, 0.01, 0.1, np.radians(10.0))
+    t = np.arange(0.0, 0.3 + 1e-9, 0.0025)
+    wg, wgd = ff.dryden_gust_inputs(bwb, trim, t, 6.0, 533.4, 9, smoothing_time=0.549 / 110.0)
+    cases = [GustCase(lin, lqr, wg, wgd, name="dryden cl"), GustCase(lin, None, 2 * wg, 2 * wgd, name="ol")]
+    kw = dict(refresh_strain_closed_loop=0.002)           # some matrix refreshes on the way
+    fast = simulate(bwb, cases, t, **kw)
+    ref = simulate(bwb, cases, t, residual="numpy", **kw)
+    assert fast[0].jacobian_refreshes > 0
+    for a, b in zip(fast, ref):
+        assert a.jacobian_refreshes == b.jacobian_refreshes
+        assert_round_off(a.x, b.x, 1e-9)
+        for key in a.y:
+            assert np.max(np.abs(a.y[key] - b.y[key])) <= 1e-9 * np.max(np.abs(b.y[key]))
+    with pytest.raises(ValueError, match="residual"):
+        simulate(bwb, cases, t, residual="fortran")
+
+
+def test_compiled_residual_needs_an_aircraft_model():
+    with pytest.raises(TypeError, match="FlexibleAircraftBase"):
+        CompiledResidual(object())
+
+
+def test_set_up_compiles_the_real_and_the_complex_flight_kernel(bwb, trim):
+    compile_kernels()
+    types = {str(signature[0].dtype) for signature in flight_residual.signatures}
+    assert {"float64", "complex128"} <= types
+    # what a simulation and its Jacobians call afterwards is one of those specialisations: no new compilation
+    before = len(flight_residual.signatures)
+    res = CompiledResidual(bwb)
+    res.evaluate(trim.x, trim.u)
+    res.evaluate(np.repeat(trim.x[None] + 1e-3, 2, axis=0), trim.u, np.ones(bwb.ns), np.ones(bwb.ns))
+    res.jacobians(trim.x, trim.u, gust=False)
+    assert len(flight_residual.signatures) == before
