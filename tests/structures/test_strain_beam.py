@@ -295,6 +295,30 @@ def test_station_subsets_chosen_strains_and_base_twist_columns():
     np.testing.assert_array_equal(chosen.J[..., :len(free)], full.J[..., free])
 
 
+@pytest.mark.parametrize("scale", [0.05, 1.5])
+def test_compiled_station_twists_equal_jacobian_times_rates(scale):
+    # station_twists sums the twists of the ancestors' strain rates and the base twist without forming J
+    from aselib.structures import _strain_kernels, strain_beam
+    beam = _kinked_model()
+    rng = np.random.default_rng(13)
+    eps = _strains(beam, scale, rng, (2,))
+    free = np.array([i for i in range(beam.n_strains) if i % 4])
+    base = [1, 2, 3]
+    rates = np.zeros((2, beam.n_strains))
+    rates[:, free] = rng.normal(size=(2, len(free)))
+    beta = np.zeros((2, 6))
+    beta[:, base] = rng.normal(size=(2, 3)) * [50.0, 5.0, 0.5]
+    for dtype, e in ((float, eps), (complex, eps + 1e-3j * rng.normal(size=eps.shape))):
+        ref = beam.kinematics_reference(e, free=free, base_components=base)
+        expected = np.einsum("bkij,bj->bki", ref.J, np.concatenate([rates[:, free], beta[:, base]], axis=1))
+        got = np.empty((2, beam.n_stations, 6), dtype=dtype)
+        _strain_kernels.station_twists(np.ascontiguousarray(e, dtype=dtype), rates.astype(dtype),
+                                       beta.astype(dtype), beam.elem_length, beam._parent, beam._parent_at_end,
+                                       beam.elem_G.astype(dtype), beam._anc, beam.st_elem, beam.st_s,
+                                       strain_beam._KERNEL_SERIES, strain_beam._SERIES_LIMIT, got)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+
+
 @pytest.mark.parametrize("kwargs, message", [
     (dict(free=[0, 0]), "distinct"),
     (dict(free=[-1]), "distinct"),
