@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import cProfile
 import io
+import os
 import pstats
 import sys
 import time
@@ -259,28 +260,30 @@ def quick(seconds: float = 2.0, profile: bool = False):
     wg, wgd = ff.dryden_gust_inputs(model, trim, t, 6.0, dryden_scales(6096.0, severity="moderate").L_w, 9,
                                     smoothing_time=0.549 / 110.0)
     case = GustCase(lin, lqr, wg, wgd, name="dryden 110 m/s cl")
-    wall, runs = {}, {}
+    wall, cpu, runs = {}, {}, {}
     for residual in ("numpy", "compiled"):
         prof = cProfile.Profile() if profile and residual == "compiled" else None
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         if prof:
             prof.enable()
         runs[residual] = simulate(model, [case], t, residual=residual)[0]
         if prof:
             prof.disable()
-        wall[residual] = time.perf_counter() - t0
-        print(f"  {residual:8s} residual: {seconds:g} s of the Dryden case in {wall[residual]:.2f} s "
-              f"({runs[residual].jacobian_refreshes} Jacobian refreshes)")
+        wall[residual], cpu[residual] = time.perf_counter() - t0, time.process_time() - c0
+        print(f"  {residual:8s} residual: {seconds:g} s of the Dryden case in {wall[residual]:.2f} s wall, "
+              f"{cpu[residual]:.2f} s CPU ({runs[residual].jacobian_refreshes} Jacobian refreshes)")
         if prof:
             stream = io.StringIO()
             pstats.Stats(prof, stream=stream).sort_stats("tottime").print_stats(12)
             print(stream.getvalue())
     gap = max(float(np.max(np.abs(runs["compiled"].y[k] - runs["numpy"].y[k])) / np.max(np.abs(runs["numpy"].y[k])))
               for k in runs["numpy"].y)
-    print(f"  outputs of the two runs: largest difference / peak {gap:.1e}; compiled run "
-          f"{wall['numpy'] / wall['compiled']:.1f}x faster than the numpy residual")
-    print(f"BWB one case at 2.5 ms: {seconds / wall['compiled']:.2f}x real time "
-          f"(numpy residual {seconds / wall['numpy']:.2f}x, ratio {wall['numpy'] / wall['compiled']:.1f}x)")
+    print(f"  outputs of the two runs: largest difference / peak {gap:.1e}; wall-clock {seconds / wall['compiled']:.2f}x "
+          f"real time (numpy {seconds / wall['numpy']:.2f}x; load average {os.getloadavg()[0]:.1f} on "
+          f"{os.cpu_count()} cores); the headline uses this process's CPU time, which other processes on a shared "
+          "machine distort less")
+    print(f"BWB one case at 2.5 ms: {seconds / cpu['compiled']:.2f}x real time "
+          f"(numpy residual {seconds / cpu['numpy']:.2f}x, ratio {cpu['numpy'] / cpu['compiled']:.1f}x)")
 
 
 if __name__ == "__main__":
