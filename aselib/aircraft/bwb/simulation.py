@@ -6,7 +6,9 @@ whole aircraft of flexible_flight6dof: strain-based beam + rigid body + strips w
 a fixed grid by the ROS2 W-method of aselib.dynamics.stiff_integration; its matrix is the closed-loop linearisation about
 trim, recomputed at the current state after large motion.
 Several cases (speeds, open/closed loop, gusts) run in lockstep as one batch: the model evaluates a batch at little
-more than the cost of one state.
+more than the cost of one state. The model and its Jacobians are evaluated by the compiled kernel of
+aselib.aircraft.bwb.compiled (same equations as the model's numpy evaluate, which stays selectable as the
+reference with residual="numpy"; the two agree to round-off, tests/aircraft/bwb/test_compiled.py).
 
 Controller: the command u_cmd = u_trim - K (x - x_trim), clipped to +-control_limit about trim, drives each control
 surface (its travel limited to the same +-control_limit) through a first-order servo,
@@ -177,9 +179,9 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
     Raises
     ------
     ValueError
-        For an unknown `on_divergence` or `residual`, a non-positive control limit or actuator time, no cases, a time grid that
-        is not uniform and increasing with at least two times, a linear model of the wrong size, or a gust array
-        of the wrong shape.
+        For an unknown `on_divergence` or `residual`, a non-positive control limit or actuator time, no cases, a
+        time grid that is not uniform and increasing with at least two times, a linear model of the wrong size, or
+        a gust array of the wrong shape.
     aselib.dynamics.divergence.SimulationDiverged
         With ``on_divergence="raise"``, for the first diverged case (in the order of `cases`), carrying the
         divergence time, the reason and the partial response.
