@@ -112,11 +112,9 @@ class CompiledResidual:
         dtype = np.result_type(x, u, float) if wg is None and wgd is None else np.result_type(x, u, wg, wgd, float)
         dtype = np.dtype(complex) if np.issubdtype(dtype, np.complexfloating) else np.dtype(float)
         X = np.ascontiguousarray(x, dtype=dtype)
-        U = np.ascontiguousarray(np.broadcast_to(np.asarray(u, dtype=dtype), (Bn, m.nu)))
-        WG = np.zeros((Bn, ns), dtype) if wg is None else \
-            np.ascontiguousarray(np.broadcast_to(np.asarray(wg, dtype=dtype), (Bn, ns)))
-        WGD = np.zeros((Bn, ns), dtype) if wgd is None else \
-            np.ascontiguousarray(np.broadcast_to(np.asarray(wgd, dtype=dtype), (Bn, ns)))
+        U = _batch(u, (Bn, m.nu), dtype)
+        WG = np.zeros((Bn, ns), dtype) if wg is None else _batch(wg, (Bn, ns), dtype)
+        WGD = np.zeros((Bn, ns), dtype) if wgd is None else _batch(wgd, (Bn, ns), dtype)
         Rb = m.body_rotation(X)
         up = np.ascontiguousarray(Rb[:, 2, :], dtype=dtype)
         xdot = np.empty((Bn, m.nx), dtype)
@@ -161,6 +159,14 @@ class CompiledResidual:
         if not gust:
             return D[:, :a], D[:, a:b], None, None
         return D[:, :a], D[:, a:b], D[:, b:b + ns], D[:, b + ns:]
+
+
+def _batch(a, shape, dtype):
+    """`a` as a C-contiguous array of `shape` and `dtype` (broadcast only when needed: this runs every step)."""
+    a = np.asarray(a, dtype=dtype)
+    if a.shape != shape:
+        a = np.broadcast_to(a, shape)
+    return np.ascontiguousarray(a)
 
 
 def compile_kernels() -> float:
