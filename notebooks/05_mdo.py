@@ -27,17 +27,21 @@
 #   the loop) is replaced by OpenAeroStruct: a vortex lattice coupled to a tubular 7075-T6 spar (radius 7.5 % of the
 #   chord, wall thickness the design variable) at 45 % chord, solved by block Gauss–Seidel, stresses by von Mises
 #   with KS aggregation, optimised by SLSQP with analytic derivatives. The ERA and co-rotational pieces are shown on
-#   their own (sections 1–2); they are not inside the optimisation loop.
+#   their own (sections 1–2); the co-rotational beam then re-solves the optima's spars under their converged
+#   manoeuvre loads (section 4d), outside the loop.
 # * *Design variables* (slide 66): span and chord scale (hence area and aspect ratio; taper 0.48 fixed), twist
 #   (4 B-spline control points, root fixed because the angle of attack carries the incidence), spar wall thickness
 #   (4 control points), one angle of attack per flight point.
 # * *Points and constraints.* Cruise at 80 m/s, 2000 m, trimmed for lift = weight; limit manoeuvre n = 2.5
 #   (14 CFR 25.337); gust at Pratt's load factor (U_de = 50 ft/s, NACA Rep. 1206). Stress: von Mises ≤ σ_ult/1.5 at
 #   the manoeuvre and gust points; wall ≤ radius; cruise C_L ≤ 0.903 (1.2 V_stall).
-# * *Controller, the reduced-load route* (option a): the load alleviation controller lowers the load above
-#   1 g by a fraction r, n_eff = 1 + (1 − r)(n − 1). r = 0.31 is **notebook 03's measured MPC peak root-stress
-#   reduction** (1-s, 5 m/s gust; the talk's slide 44 prints 41.6 %); applying it to the manoeuvre as well is an
-#   assumption. r is swept. This is simpler than the source's controller-in-the-loop (slide 66 step 5).
+# * *Controller.* The load alleviation controller lowers the load above 1 g by a fraction r,
+#   n_eff = 1 + (1 − r)(n − 1). For the manoeuvre, r is **computed**: notebook 04's laws are synthesised on notebook
+#   02's model of each optimum and flown, and the optimisation and the synthesis alternate to a fixed point
+#   R(r) = r (section 4c; synthesis inside every SLSQP evaluation with finite differences would cost about
+#   fifteen-fold). For the gust, r = 0.31 is **notebook 03's measured MPC peak root-stress reduction** (1-s,
+#   5 m/s gust; the talk's slide 44 prints 41.6 %), assumed: 04's state-feedback laws cannot fly the design gust.
+#   r at both points is also swept, as the named unknown of the bracketing statuses.
 # * *Objective.* The source maximises "Endurance" without defining it. We minimise the cruise power P = D V at the
 #   fixed cruise speed (endurance for a given stored energy ∝ 1/P), in which the wing weight enters through the
 #   induced drag of the required lift. The table's *endurance factor* is C_L^{3/2}/C_D of the aircraft (wing +
@@ -61,6 +65,8 @@ elastica_loads = [1.0, 2.0, 5.0, 10.0] # tip-load parameters P L^2 / EI of the e
 rho_stress_factors = [1.0, 10.0, 100.0, 1000.0]   # ON controller's stress weight / notebook 04's, swept (slide 76)
 source_span_max = 55.35                # headline case: span bounded by the source's OFF span sqrt(AR S) [m] (slide 74)
 span_bounded_sweep = [0.6, 0.75]       # extra r of the span-bounded case (0 and the ON value are always run)
+loop_tol = 0.01                        # controller in the loop: tolerance on |R(r) - r| of the manoeuvre reduction
+loop_max_iter = 4                      # controller in the loop: outer iterations at most
 
 # %%
 import dataclasses
@@ -81,12 +87,13 @@ from aselib.dynamics.atmosphere import isa
 from aselib.datafile import load_parameters
 from aselib.pipeline.outputs import PAPER_DIR, NotebookOutputs
 from aselib.pipeline.provenance import load_all_paper_values
+from aselib.pipeline.sweep import map_cases
 
 out = NotebookOutputs("05_mdo")
 # the aircraft's mass is fitted to slide 74's C_L: every source row computed on it is calibrated (the ERA and
 # co-rotational benchmarks are not)
 out.calibration(**DESIGN_MASS_CALIBRATION, affects=["mdo.s_ref.*", "mdo.aspect_ratio.*", "mdo.lift_to_drag.*",
-                                                    "mdo.wing_mass.*", "mdo.endurance_factor.*", "mdo.q_*",
+                                                    "mdo.wing_mass.*", "mdo.endurance_factor.*",
                                                     "mdo.flying_wing.*", "mdo.*.axis_max", "mdo.*.axis_min"])
 out.cross_machine_tolerance(0.05, "measured 2026-12-17 between two machine types: the coupled aerostructural residual (1.99e-8 vs 1.93e-8, a solver-tolerance quantity) and the ERA fit error (2.19e-4 vs 2.12e-4) differ by 3 %; nothing else moved")
 paper = load_all_paper_values(PAPER_DIR)          # the source numbers, to choose statuses
@@ -269,17 +276,71 @@ out.result("mdo.baseline.endurance_factor", base.endurance_factor, "-", note="sl
 # |∇f + Σλᵢ∇gᵢ|/|∇f| with least-squares multipliers of the active constraints and bounds.
 
 # %%
-t0 = time.perf_counter()
-res_off = mdo.optimise(cfg_off)
-t_off = time.perf_counter() - t0
+# every optimisation of the notebook: the independent ones as sweep cases (aselib.pipeline.sweep.map_cases, local
+# processes), in two waves because the sweeps of r start from the OFF optima of the first wave
 cfg_on = mdo.MDOConfig.from_file(**{**settings, "load_alleviation_reduction": load_alleviation_reduction})
+bounded_settings = {**settings, "span_max": source_span_max}
+bounded_start = dataclasses.replace(mdo.baseline_design(cfg_off), span=source_span_max)  # slide-65 wing cut to it
+wave1 = {"off": (settings, None),
+         "on": ({**settings, "load_alleviation_reduction": load_alleviation_reduction}, None),
+         "fixed_off": ({**settings, "free_planform": False}, None),
+         "fixed_on": ({**settings, "load_alleviation_reduction": load_alleviation_reduction, "free_planform": False},
+                      None),
+         "bounded_off": (bounded_settings, bounded_start)}
 t0 = time.perf_counter()
-res_on = mdo.optimise(cfg_on)
-t_on = time.perf_counter() - t0
-off, on = res_off.state, res_on.state
+first = dict(zip(wave1, map_cases(mdo.optimise_case, list(wave1.values()))))
+t_wave1 = time.perf_counter() - t0
+res_off = first["off"]
+off = res_off.state
+
+# the controller in the loop (section 4c): notebook 04's laws synthesised on notebook 02's model of each optimum
+dyn = load_parameters(mdo.DATA_FILE)
+design04 = load_parameters(hd.DESIGN_FILE)
+weights04 = hd.HaleDesignWeights.from_file()
+n_syn, n_sim = int(design04.si("synthesis_model.n_modes")), int(design04.si("simulation_model.n_modes"))
+V_cruise, h_cruise = cfg_off.speed, cfg_off.altitude
+sigma_density = cfg_off.atmosphere.density / isa(0.0).density
+gust_tas = cfg_off.gust_velocity / np.sqrt(sigma_density)
+h_step = dyn.si("dynamics.maneuver_altitude_command")
+factor_on = dyn.si("dynamics.stress_weight_factor_on")
+maneuver_case = ("maneuver", V_cruise, dyn.si("dynamics.maneuver_duration"), dyn.si("dynamics.maneuver_step"))
+loop_fly = dict(weights=weights04, n_synthesis_modes=n_syn, n_simulation_modes=n_sim, speed=V_cruise,
+                altitude=h_cruise, cases=[maneuver_case], altitude_command=h_step, gust_amplitude=gust_tas,
+                gust_length=1.0, gust_start=dyn.si("dynamics.gust_start_time"), stress_weight_factor=factor_on)
+loop_settings = {k: v for k, v in settings.items() if k != "maneuver_alleviation_reduction"}
+loop_settings["load_alleviation_reduction"] = load_alleviation_reduction   # the gust keeps notebook 03's MPC value
+r_first = cfg_on.maneuver_reduction
+
+
+def run_case(case):
+    """One case of the second wave: an optimisation, or a controller-in-the-loop fixed point."""
+    kind, args = case
+    if kind == "optimise":
+        return mdo.optimise_case(args)
+    return md.controller_in_the_loop(*args, tol=loop_tol, max_iter=loop_max_iter)
+
+
+sweep_r = [r for r in reduction_sweep if r not in (0.0, load_alleviation_reduction)]
+bounded_r = [load_alleviation_reduction] + [x for x in span_bounded_sweep if x not in (0.0, load_alleviation_reduction)]
+wave2 = ([("loop", (loop_settings, first["on"].state.design, loop_fly, r_first)),
+          ("loop", ({**loop_settings, "span_max": source_span_max}, first["bounded_off"].state.design, loop_fly,
+                    r_first))]
+         + [("optimise", ({**settings, "load_alleviation_reduction": r}, off.design)) for r in sweep_r]
+         + [("optimise", ({**bounded_settings, "load_alleviation_reduction": r}, first["bounded_off"].state.design))
+            for r in bounded_r])
+t0 = time.perf_counter()
+second = map_cases(run_case, wave2)
+t_wave2 = time.perf_counter() - t0
+loop_free, loop_bounded = second[0], second[1]
+swept_results = dict(zip(sweep_r, second[2:2 + len(sweep_r)]))
+bounded_results = dict(zip(bounded_r, second[2 + len(sweep_r):]))
+on_assumed = first["on"].state                  # r = load_alleviation_reduction assumed at both points
+res_on = loop_free.final                        # the ON optimum: manoeuvre reduction computed (section 4c)
+on = res_on.state
+print(f"optimisations: first wave {t_wave1:.1f} s, second wave (with the two controller loops) {t_wave2:.1f} s")
 
 fig, axes = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
-for res, label in ((res_off, "OFF"), (res_on, f"ON (r = {load_alleviation_reduction:g})")):
+for res, label in ((res_off, "OFF"), (res_on, "ON (last iterate of the controller loop)")):
     h = res.history
     axes[0].plot(np.arange(1, h["power"].size + 1), h["power"] / 1e3, ".-", label=label)
     axes[1].semilogy(np.arange(1, h["power"].size + 1), np.maximum(h["max_violation"], 1e-12), ".-", label=label)
@@ -294,10 +355,9 @@ out.figure(fig, "convergence", power_off=res_off.history["power"], power_on=res_
 plt.show()
 
 rows = []
-for res, label, t_run in ((res_off, "OFF", t_off), (res_on, "ON", t_on)):
+for res, label in ((res_off, "OFF"), (res_on, "ON (controller loop, last iterate)")):
     rows.append([label, res.iterations, res.n_evaluations, res.message, res.max_violation, res.kkt_residual,
                  "; ".join(k.replace("wing_perf.", "") for k in res.active)])
-    print(f"{label}: {t_run:.1f} s")
 out.table("optimizer", ["load alleviation", "SLSQP iterations", "evaluations", "message", "max violation (scaled)",
                         "KKT residual", "active constraints and bounds"], rows, digits=4,
           caption="Optimiser status at the optimum")
@@ -311,16 +371,115 @@ for res, tag in ((res_off, "off"), (res_on, "on")):
     out.result(f"mdo.optimizer.max_violation.{tag}", res.max_violation, "-", note="largest scaled violation")
 
 # %% [markdown]
+# ## 4c. The controller synthesised in the loop
+#
+# Slide 66 synthesises the controller inside the MDA for every candidate wing (step 5). Here the two alternate
+# (`aselib.aircraft.hale.mdo_flight.controller_in_the_loop`), because one synthesis and manoeuvre simulation per
+# design variable per SLSQP iteration (finite differences through the synthesis) would multiply the optimisation's
+# cost about fifteen-fold: (1) the wing is optimised with the manoeuvre load above 1 g reduced by r_k; (2) on that
+# optimum notebook 02's flexible model of the wing is built and notebook 04's two laws are synthesised on it
+# (OFF: H2 tracking; ON: mixed H2/Hg with the stress weight of section 6b), the manoeuvre is flown with each, and
+# R(r_k) = 1 − max(σ_ON − σ_trim)/max(σ_OFF − σ_trim) is the fraction of the stress increment the ON law removes
+# (in the linear closed loop independent of the command's size); (3) r_{k+1} = R(r_k), then secant steps on
+# R(r) − r = 0, until |R − r| ≤ `loop_tol`. The gust point keeps notebook 03's measured MPC reduction (0.31): both
+# of 04's state-feedback laws answer the design gust with elevator demands of tens to hundreds of degrees (section
+# 6b), so no gust reduction can be computed from them. The loop starts at r = 0.31 from the assumed-r optimum (free
+# planform) and from the span-bounded OFF optimum.
+
+# %%
+rows = []
+for label, lp in (("free planform", loop_free), (f"span <= {source_span_max:g} m", loop_bounded)):
+    for k, (r_k, R_k, res) in enumerate(zip(lp.reductions, lp.computed, lp.results)):
+        st = res.state
+        rows.append([label, k, r_k, R_k, R_k - r_k, st.S_planform, st.aspect_ratio, st.wing_mass, st.spar_mass,
+                     st.power / 1e3, res.iterations])
+out.table("controller_loop", ["case", "iteration", "r used (manoeuvre)", "R(r) computed", "R - r", "S_ref [m^2]",
+                              "AR", "wing mass [kg]", "spar mass [kg]", "power [kW]", "SLSQP iterations"], rows,
+          digits=5, caption="Controller in the loop: the manoeuvre load reduction the ON law delivers on each optimum")
+for tag, lp in (("free", loop_free), ("span_bounded", loop_bounded)):
+    r_fin, R_fin = float(lp.reductions[-1]), float(lp.computed[-1])
+    status_txt = "converged" if lp.converged else f"NOT converged in {lp.reductions.size} iterations"
+    out.result(f"mdo.controller_loop.maneuver_reduction.{tag}", R_fin, "-",
+               note=f"computed by synthesis on the last optimum ({status_txt}, |R - r| = {abs(R_fin - r_fin):.2g}, "
+                    f"tol {loop_tol:g}); the assumed value was {r_first:g} (notebook 03's MPC gust reduction)")
+    out.result(f"mdo.controller_loop.fixed_point_residual.{tag}", abs(R_fin - r_fin), "-",
+               note=f"|R(r) - r| at the last of {lp.reductions.size} outer iterations")
+fig, ax = plt.subplots(figsize=(6, 4))
+grid = np.linspace(0, 1, 2)
+ax.plot(grid, grid, "k:", lw=1, label="R(r) = r")
+for lp, label, m in ((loop_free, "free planform", "o-"), (loop_bounded, f"span <= {source_span_max:g} m", "s-")):
+    ax.plot(lp.reductions, lp.computed, m, label=label)
+    for k, (x, y) in enumerate(zip(lp.reductions, lp.computed)):
+        ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(4, -10), fontsize=7)
+ax.set_xlabel("manoeuvre load reduction r used by the optimisation")
+ax.set_ylabel("reduction R(r) delivered by the ON law")
+ax.set_title("Controller in the loop: iterates towards R(r) = r")
+ax.legend(fontsize=8)
+out.figure(fig, "controller_loop", r_free=loop_free.reductions, R_free=loop_free.computed,
+           r_bounded=loop_bounded.reductions, R_bounded=loop_bounded.computed)
+plt.show()
+
+# %% [markdown]
+# ## 4d. The optima's spars with geometric nonlinearity (co-rotational beam)
+#
+# OpenAeroStruct's beam is linear, and the optima deflect about a third of the semispan at the limit manoeuvre.
+# The check (`aselib.aircraft.hale.mdo.corotational_check`): the converged manoeuvre loads of each trimmed optimum
+# (vertical forces and bending moments at the spar nodes: aerodynamic loads plus structural weight) applied to a
+# planar co-rotational cantilever with the same nodes and tube sections (section 2's element), solved by Newton in
+# load steps. Its linearised solution must reproduce OpenAeroStruct's deflection (two implementations of the same
+# linear beam, torsion left out); the co-rotational solution then gives the effect of geometric nonlinearity with
+# the loads held as they are (dead loads: neither the aerodynamic redistribution on the deformed wing nor the
+# tilting of the lift with it, which the source's coupled MDA would include).
+
+# %%
+cfg_loop_on = mdo.MDOConfig.from_file(**loop_settings, maneuver_alleviation_reduction=float(loop_free.reductions[-1]))
+checks = dict(zip(("off", "on"), map_cases(lambda c: mdo.corotational_check(*c),
+                                           [(cfg_off, off.design), (cfg_loop_on, on.design)])))
+rows = []
+for tag, ch in checks.items():
+    semi = ch.y[-1]
+    rows.append([tag.upper(), ch.deflection_oas[-1] / semi, ch.deflection_linear[-1] / semi,
+                 ch.deflection_nonlinear[-1] / semi, ch.inboard_shift[-1] / semi, 100 * ch.tip_change,
+                 np.max(np.abs(ch.stress_linear)) / 1e6, np.max(np.abs(ch.stress_nonlinear)) / 1e6,
+                 100 * ch.peak_stress_change, ch.newton_iterations])
+    out.result(f"mdo.corotational_check.linear_tip_vs_oas.{tag}",
+               abs(ch.deflection_linear[-1] / ch.deflection_oas[-1] - 1), "-",
+               note="planar linear beam (the co-rotational element linearised) vs OpenAeroStruct's 6-DOF linear "
+                    "beam under the same loads: two implementations of one linear model (torsion left out)")
+    out.result(f"mdo.corotational_check.tip_deflection_change_pct.{tag}", 100 * ch.tip_change, "%",
+               note="co-rotational (geometrically nonlinear) vs linear tip deflection, manoeuvre loads held "
+                    "(dead loads)")
+    out.result(f"mdo.corotational_check.peak_bending_stress_change_pct.{tag}", 100 * ch.peak_stress_change, "%",
+               note="largest spanwise bending stress E r (theta_2 - theta_1)/L, co-rotational vs linear, dead "
+                    "manoeuvre loads: the stress constraint of the linear optimisation errs by this much")
+out.table("corotational_check", ["optimum", "tip w / semispan, OAS", "linear planar", "co-rotational",
+                                 "inboard tip shift / semispan", "tip change [%]", "peak bending stress, linear [MPa]",
+                                 "co-rotational [MPa]", "stress change [%]", "max Newton its"], rows, digits=4,
+          caption="The optima's limit-manoeuvre loads on the co-rotational beam (dead loads)")
+fig, ax = plt.subplots(figsize=(7, 3.8))
+arrays = {}
+for (tag, ch), color in zip(checks.items(), ("C1", "C0")):
+    semi = ch.y[-1]
+    ax.plot(ch.y / semi, ch.deflection_linear / semi, "--", color=color, label=f"{tag.upper()}: linear")
+    ax.plot((ch.y - ch.inboard_shift) / semi, ch.deflection_nonlinear / semi, "-o", ms=3, color=color,
+            label=f"{tag.upper()}: co-rotational")
+    arrays.update({f"y_{tag}": ch.y, f"w_linear_{tag}": ch.deflection_linear, f"w_corot_{tag}": ch.deflection_nonlinear,
+                   f"shift_{tag}": ch.inboard_shift})
+ax.set_aspect("equal")
+ax.set_xlabel("y / (b/2)")
+ax.set_ylabel("w / (b/2)")
+ax.set_title("Limit-manoeuvre deflection of the optima: linear vs co-rotational")
+ax.legend(fontsize=8)
+out.figure(fig, "corotational_optima", **arrays)
+plt.show()
+
+# %% [markdown]
 # **The structural effect alone.** With the planform frozen at the slide-65 wing (only twist and spar thickness
 # free), the controller's load reduction goes entirely into the spar: this isolates the structural saving that the
 # full optimum trades for span.
 
 # %%
-fixed = {}
-for r in (0.0, load_alleviation_reduction):
-    c_fix = mdo.MDOConfig.from_file(**{**settings, "load_alleviation_reduction": r, "free_planform": False})
-    fixed[r] = mdo.optimise(c_fix).state
-f_off, f_on = fixed[0.0], fixed[load_alleviation_reduction]
+f_off, f_on = first["fixed_off"].state, first["fixed_on"].state      # computed in the first wave above
 rows = [[label, st.spar_mass, st.wing_mass, st.lift_to_drag, st.endurance_factor, st.power / 1e3]
         for label, st in (("OFF", f_off), ("ON", f_on))]
 rows.append(["ON vs OFF [%]", 100 * (f_on.spar_mass / f_off.spar_mass - 1), 100 * (f_on.wing_mass / f_off.wing_mass - 1),
@@ -344,18 +503,19 @@ out.result("mdo.fixed_planform.wing_mass_reduction_pct", 100 * (1 - f_on.wing_ma
 # is kept as `mdo.free_planform.wing_mass_reduction_pct`.
 
 # %%
-bounded = {}
-for r in [0.0, load_alleviation_reduction] + [x for x in span_bounded_sweep if x not in (0.0, load_alleviation_reduction)]:
-    c_b = mdo.MDOConfig.from_file(**{**settings, "load_alleviation_reduction": r, "span_max": source_span_max})
-    # start: the slide-65 wing cut to the bound (its 58.6 m span is above it), then the bounded OFF optimum
-    start = (dataclasses.replace(mdo.baseline_design(c_b), span=source_span_max) if not bounded
-             else bounded[0.0].design)
-    bounded[r] = mdo.optimise(c_b, start).state
+# computed above: OFF from the slide-65 wing cut to the bound (its 58.6 m span is above it), the others from the
+# bounded OFF optimum
+bounded = {0.0: first["bounded_off"].state, **{r: res.state for r, res in bounded_results.items()}}
 rb = np.array(sorted(bounded))
 b_off = bounded[0.0]
+b_loop = loop_bounded.final.state
 rows = [[r, st.design.span, st.S_planform, st.aspect_ratio, st.spar_mass, st.wing_mass, st.lift_to_drag,
          st.endurance_factor, st.power / 1e3, 100 * (1 - st.wing_mass / b_off.wing_mass),
          100 * (1 - st.spar_mass / b_off.spar_mass)] for r, st in ((r, bounded[r]) for r in rb)]
+rows.append([f"loop: {loop_bounded.computed[-1]:.3f} (manoeuvre), {load_alleviation_reduction:g} (gust)",
+             b_loop.design.span, b_loop.S_planform, b_loop.aspect_ratio, b_loop.spar_mass, b_loop.wing_mass,
+             b_loop.lift_to_drag, b_loop.endurance_factor, b_loop.power / 1e3,
+             100 * (1 - b_loop.wing_mass / b_off.wing_mass), 100 * (1 - b_loop.spar_mass / b_off.spar_mass)])
 rows.append(["source OFF -> ON", "55.35 -> 51.83", "219.18 -> 191.47", "13.98 -> 14.03", "", "13378 -> 7817",
              "34.29 -> 34.37", "31.90 -> 38.83", "", 41.5, ""])
 out.table("span_bounded", ["r", "span [m]", "S_ref [m^2]", "AR", "spar mass [kg]", "wing mass [kg]", "L/D",
@@ -368,8 +528,12 @@ for r in rb[1:]:
                note=f"span <= {source_span_max:g} m, r = {r:g}; wing = spar + 15 kg/m^2")
     out.result(f"mdo.span_bounded.spar_mass_reduction_pct.{tag}", 100 * (1 - st.spar_mass / b_off.spar_mass), "%",
                note=f"span <= {source_span_max:g} m, r = {r:g}")
-for r, tag in ((0.0, "off"), (load_alleviation_reduction, "on")):
-    st = bounded[r]
+out.result("mdo.span_bounded.wing_mass_reduction_pct.controller_loop", 100 * (1 - b_loop.wing_mass / b_off.wing_mass),
+           "%", note=f"span <= {source_span_max:g} m, controller in the loop (manoeuvre r = "
+                     f"{loop_bounded.computed[-1]:.3f} computed, gust {load_alleviation_reduction:g})")
+out.result("mdo.span_bounded.spar_mass_reduction_pct.controller_loop", 100 * (1 - b_loop.spar_mass / b_off.spar_mass),
+           "%", note=f"span <= {source_span_max:g} m, controller in the loop")
+for st, tag in ((bounded[0.0], "off"), (b_loop, "on")):
     out.result(f"mdo.span_bounded.span.{tag}", st.design.span, "m", note=f"bound {source_span_max:g} m")
     out.result(f"mdo.span_bounded.aspect_ratio.{tag}", st.aspect_ratio, "-", note="source: 13.98 OFF, 14.03 ON")
 
@@ -384,11 +548,16 @@ for r, tag in ((0.0, "off"), (load_alleviation_reduction, "on")):
 
 # %%
 common = ("stand-in: OpenAeroStruct VLM + tube spar, cruise-power objective, assumed non-wing mass and drag area; "
-          "the controller as a reduced load (r = {r:g})")
+          "{ctrl}")
+r_loop = float(loop_free.computed[-1])
+controller_text = {"off": "no load alleviation",
+                   "on": f"controller in the loop: manoeuvre load reduction computed, r = {r_loop:.3f}; gust "
+                         f"r = {load_alleviation_reduction:g} (notebook 03's MPC)"}
 rows = [["S_ref [m^2]", 219.18, off.S_planform, 191.47, on.S_planform],
         ["AR", 13.98, off.aspect_ratio, 14.03, on.aspect_ratio],
         ["L/D", 34.29, off.lift_to_drag, 34.37, on.lift_to_drag],
-        ["q_elastic", 1499.95, None, 1499.88, None], ["q_rigid", 90.63, None, 75.71, None],
+        ["q_elastic (rho of the stress channel)", 1499.95, 0.0, 1499.88, weights04.rho_stress * factor_on],
+        ["q_rigid (rho of the tracking channel)", 90.63, weights04.rho_tracking, 75.71, weights04.rho_tracking],
         ["wing mass [kg]", 13378, off.wing_mass, 7817, on.wing_mass],
         ["endurance factor", 31.90, off.endurance_factor, 38.83, on.endurance_factor],
         ["cruise C_L", None, off.CL, None, on.CL], ["spar mass [kg]", None, off.spar_mass, None, on.spar_mass],
@@ -397,8 +566,8 @@ rows = [["S_ref [m^2]", 219.18, off.S_planform, 191.47, on.S_planform],
 out.table("slide74", ["quantity", "source OFF", "ours OFF", "source ON", "ours ON"], rows, digits=5,
           caption="Optimisation results with and without load alleviation (slide 74; source spans from sqrt(AR S))")
 
-for tag, st, r in (("off", off, 0.0), ("on", on, load_alleviation_reduction)):
-    note = common.format(r=r)
+for tag, st in (("off", off), ("on", on)):
+    note = common.format(ctrl=controller_text[tag])
     for rid, value in ((f"mdo.s_ref.{tag}", st.S_planform), (f"mdo.aspect_ratio.{tag}", st.aspect_ratio),
                        (f"mdo.lift_to_drag.{tag}", st.lift_to_drag), (f"mdo.wing_mass.{tag}", st.wing_mass),
                        (f"mdo.endurance_factor.{tag}", st.endurance_factor)):
@@ -416,10 +585,20 @@ for tag, st, r in (("off", off, 0.0), ("on", on, load_alleviation_reduction)):
                        + extra.get(key, ""))
         else:
             out.result(rid, value, sv.unit, status="differs", note=note + "." + extra.get(key, ""))
-    for q in ("q_elastic", "q_rigid"):
-        out.result(f"mdo.{q}.{tag}", None, "-", status="not-reproducible",
-                   note="not defined in the talk (no unit; possibly the mixed-norm synthesis weight of slide 66 "
-                        "step 5); our controller enters as a reduced load, without a synthesis weight")
+    # slide 66's XDSM passes rho_rigid and rho_elastic to the synthesis (step 5): the weights of the rigid-body
+    # (tracking) and flexible (stress) channels of the mixed-norm objective of slides 53-54
+    q_values = {"q_rigid": weights04.rho_tracking,
+                "q_elastic": 0.0 if tag == "off" else weights04.rho_stress * factor_on}
+    q_why = {"q_rigid": "rho of the H2 tracking channel (notebook 04's rho_t)" + (
+                 "; the OFF law is the H2 optimum of the tracking channel alone, which any rho_t gives" if tag == "off"
+                 else ""),
+             "q_elastic": ("no stress channel in the OFF law (H2 tracking only)" if tag == "off" else
+                           f"rho of the Hg stress channel: notebook 04's rho_s x {factor_on:g} (section 6b)")}
+    for q, value in q_values.items():
+        out.result(f"mdo.{q}.{tag}", value, "-", status="differs",
+                   note=f"{q_why[q]}. Read as slide 66's rho_rigid / rho_elastic (the talk defines neither row); "
+                        "ours are set weights, not optimiser outputs, and their size depends on each channel's "
+                        "normalisation (slide-52 weights, not printed in the talk), so the values are not comparable")
 
 # The slide's claims on the direction of each change with load alleviation ON (evaluated on the rows above, so they
 # inherit the design-mass calibration).
@@ -427,7 +606,8 @@ for claim_id in ("mdo.claim.s_ref_smaller_on", "mdo.claim.aspect_ratio_higher_on
                  "mdo.claim.wing_mass_lighter_on", "mdo.claim.endurance_higher_on"):
     out.claim(claim_id)
 out.claim("mdo.claim.q_rigid_lower_on", status="not-reproducible",
-          note="q_rigid is not defined in the talk (see mdo.q_rigid.*)")
+          note="q_rigid is not defined in the talk; read as slide 66's rho_rigid it is an optimiser output there, "
+               "while ours is a set synthesis weight (equal OFF and ON, mdo.q_rigid.*), so the claim cannot be tested")
 
 for rid in ("mdo.flying_wing.power_reduction_pct", "mdo.flying_wing.structural_weight_reduction_pct"):
     out.result(rid, None, "%", status="not-reproducible",
@@ -522,17 +702,6 @@ for rid, value in (("mdo.spar_thickness.axis_min", both.min()), ("mdo.spar_thick
 # reduction r assumed, and here a real controller has to deliver it.
 
 # %%
-dyn = load_parameters(mdo.DATA_FILE)
-design04 = load_parameters(hd.DESIGN_FILE)
-weights04 = hd.HaleDesignWeights.from_file()
-n_syn, n_sim = int(design04.si("synthesis_model.n_modes")), int(design04.si("simulation_model.n_modes"))
-V_cruise, h_cruise = cfg_off.speed, cfg_off.altitude
-sigma_density = cfg_off.atmosphere.density / isa(0.0).density
-gust_tas = cfg_off.gust_velocity / np.sqrt(sigma_density)
-h_step = dyn.si("dynamics.maneuver_altitude_command")
-factor_on = dyn.si("dynamics.stress_weight_factor_on")
-
-
 def fly(state, rho_factor):
     """The OFF and ON laws designed on one optimum, the manoeuvre and the gust flown (aselib.aircraft.hale.mdo_flight)."""
     mean_chord = state.S_planform / state.design.span
@@ -576,8 +745,11 @@ print(f"{time.perf_counter() - t_start:.1f} s so far")
 # law). Gust: each wing with its controls held at trim, because both of notebook 04's state-feedback laws answer
 # this gust with elevator deflections of tens to hundreds of degrees (table below): they are tracking laws, tuned
 # on a 5 m/s gust at most, and without actuator limits their linear closed loops are meaningless here. The
-# envelopes' sawtooth is the stepped spar: OpenAeroStruct's wall is constant over each of its elements, so the
-# stress peaks at each step's inboard end.
+# envelopes are drawn at the stations where the dynamic model defines the stress, the inboard end of each of its
+# elements. Its wall is OpenAeroStruct's interpolated linearly between OpenAeroStruct's element centres (where
+# OpenAeroStruct samples its thickness B-spline): with the wall held constant per OpenAeroStruct element, as
+# before, the finer elements of notebook 02's beam met a step in wall every 2-3 elements, and the envelope
+# zig-zagged with a stress jump at each step.
 
 # %%
 fig, axes = plt.subplots(2, 2, figsize=(9, 6.4))
@@ -589,8 +761,8 @@ for label, law, style in (("OFF", OFF_LAW, "--"), ("ON", ON_LAW, "-")):
     eta = fl.span.y / (st.design.span / 2)
     axes[0, 0].plot(m["t"], 1 + m["load_factor"], style, label=f"Load alleviation: {label}")
     axes[1, 0].plot(m["t"], h_cruise + m["altitude"], style)
-    axes[0, 1].plot(eta, g["max_stress"], style + "o", ms=3, label=f"{label} wing, controls fixed")
-    axes[1, 1].plot(eta, m["max_stress"], style + "o", ms=3)
+    axes[0, 1].plot(eta, g["max_stress"], style + ".", label=f"{label} wing, controls fixed")
+    axes[1, 1].plot(eta, m["max_stress"], style + ".")
     tag = label.lower()
     arrays.update({"t_maneuver": m["t"], f"load_factor_{tag}": 1 + m["load_factor"],
                    f"altitude_{tag}": h_cruise + m["altitude"], f"eta_{tag}": eta,
@@ -631,8 +803,9 @@ out.table("dynamic_peaks", ["design", "controller", "manoeuvre n max (g)", "clim
                   f"on the OFF wing and alleviated on the ON wing)")
 reduction = 1 - peak(flights["ON"], "maneuver", ON_LAW) / peak(flights["ON"], "maneuver", OFF_LAW)
 out.result("mdo.dynamic.maneuver_stress_reduction_on_wing", 100 * reduction, "%",
-           note=f"ON law against OFF law on the ON wing, manoeuvre peak stress; the optimisation assumed "
-                f"r = {cfg_on.maneuver_reduction:g} of the load above 1 g")
+           note=f"ON law against OFF law on the ON wing, total manoeuvre peak stress; the ON wing comes from the "
+                f"controller loop, whose r = {loop_free.computed[-1]:.3f} is the same comparison on the stress above "
+                f"trim (section 4c)")
 for label, fl in flights.items():
     law = OFF_LAW if label == "OFF" else ON_LAW
     out.result(f"mdo.dynamic.maneuver_peak_stress.{label.lower()}", peak(fl, "maneuver", law) / 1e6, "MPa",
@@ -674,12 +847,11 @@ for quantity, ys in curves.items():
 # talk's slide-44 MPC value). The sweep starts each run from the OFF optimum.
 
 # %%
-sweep = {0.0: off, load_alleviation_reduction: on}
+sweep = {0.0: off, load_alleviation_reduction: on_assumed}
 for r in reduction_sweep:
     if r in sweep:
         continue
-    c_r = mdo.MDOConfig.from_file(**{**settings, "load_alleviation_reduction": r})
-    sweep[r] = mdo.optimise(c_r, res_off.state.design).state
+    sweep[r] = swept_results[r].state            # computed in section 4, from the OFF optimum
 rs = np.array(sorted(sweep))
 states = [sweep[r] for r in rs]
 rows = [[r, s.S_planform, s.aspect_ratio, s.wing_mass, s.spar_mass, s.lift_to_drag, s.endurance_factor,
@@ -714,9 +886,11 @@ swept = [effects(off, st) for st in states]
 # the headline wing-mass claim comes from the span-bounded case (section 4b) and its own sweep of r
 WING = "mdo.wing_mass.reduction_pct"
 out.result("mdo.free_planform.wing_mass_reduction_pct", ours[WING], "%",
-           note=f"free planform, r = {load_alleviation_reduction:g}: the optimum spends the structural saving on span")
+           note=f"free planform, controller in the loop (manoeuvre r = {loop_free.computed[-1]:.3f}, gust "
+                f"{load_alleviation_reduction:g}): the optimum spends the structural saving on span")
 ours_free_wing = ours[WING]
-ours[WING] = effects(b_off, bounded[load_alleviation_reduction])[WING]
+b_on = loop_bounded.final.state                 # span-bounded ON: controller in the loop
+ours[WING] = effects(b_off, b_on)[WING]
 bounded_swept = [effects(b_off, bounded[r])[WING] for r in rb]
 why = {"mdo.s_ref.reduction_pct": "(S_off - S_on)/S_on, the source's basis (relative to OFF: "
        f"{100 * (off.S_planform - on.S_planform) / off.S_planform:.1f} %); the lighter wing needs less area, and the "
@@ -728,6 +902,11 @@ why = {"mdo.s_ref.reduction_pct": "(S_off - S_on)/S_on, the source's basis (rela
        "(EF/(L/D) = C_L^0.5 with its own numbers): at one speed and altitude that is a 47 % higher wing loading and a "
        "29 % heavier aircraft (C_L S ratio) ON, although its wing is 5.6 t lighter; slide 74 is not internally "
        "consistent with a fixed flight condition (the source may have let speed or altitude vary)"}
+def loop_r_txt(rid):
+    lp = loop_bounded if rid == WING else loop_free
+    return f"{lp.computed[-1]:.3f}"
+
+
 rows = []
 for rid, value in ours.items():
     sv = paper[rid]
@@ -738,18 +917,21 @@ for rid, value in ours.items():
         r_match = float(np.interp(sv.value, sweep_v, sweep_r))
         out.result(rid, value, "%", status="bracketed", sweep=(lo, hi),
                    unknown=f"the controller's load reduction r = {min(sweep_r):g}-{max(sweep_r):g}",
-                   note=f"r = {load_alleviation_reduction:g} gives {value:.1f} %; {span_txt}, spanning the source "
-                        f"at r ~ {r_match:.2f} (direction reproduced). " + why[rid])
+                   note=f"ours (controller in the loop: manoeuvre r computed, {loop_r_txt(rid)}; gust r = "
+                        f"{load_alleviation_reduction:g}) gives {value:.1f} %; {span_txt} (r at both points), "
+                        f"spanning the source at r ~ {r_match:.2f} (direction reproduced). " + why[rid])
     else:
         out.result(rid, value, "%", status="differs",
-                   note=f"direction reproduced, magnitude not: {span_txt}. " + why[rid])
+                   note=f"ours (controller in the loop: manoeuvre r computed, {loop_r_txt(rid)}; gust r = "
+                        f"{load_alleviation_reduction:g}) gives {value:.1f} %; direction reproduced, magnitude not: "
+                        f"{span_txt} (r at both points). " + why[rid])
     rows.append([rid, sv.value, value, lo, hi])
-out.table("relative_effects", ["claim", "source [%]", f"ours, r = {load_alleviation_reduction:g} [%]",
+out.table("relative_effects", ["claim", "source [%]", "ours, controller in the loop [%]",
                                "sweep min [%]", "sweep max [%]"], rows, digits=4,
           caption="The claims of slide 74: relative effects of load alleviation on the optimum")
 out.result("mdo.sweep.wing_mass_reduction_at_max_r", 100 * (1 - states[-1].wing_mass / states[0].wing_mass), "%",
            note=f"wing-mass saving at r = {rs[-1]:g}: the source's 41.5 % is not reached in the swept range")
-print(f"computation time {time.perf_counter() - t_start:.1f} s (OFF {t_off:.1f} s, ON {t_on:.1f} s)")
+print(f"computation time {time.perf_counter() - t_start:.1f} s")
 
 # %% [markdown]
 # ## 8. Summary (default parameters)

@@ -61,7 +61,7 @@ entries:
     where: slide 74, table 'Optimization results with and without load alleviation system', row qelastic, column Off
     kind: result
     tolerance: {rel: 0.05}
-    note: no unit printed and not defined on the slides; possibly the weight rho_elastic of the mixed-norm objective that the XDSM (slide 66, step 5) passes to the controller synthesis
+    note: "no unit printed and not defined on the slides; read as rho_elastic, which the XDSM (slide 66) passes from the optimiser (x) to the controller synthesis (step 5): the weight of the flexible channel z_flexible = {s, u} in the mixed-norm objective min ||T||_inf + sum_i rho_i ||T_zi w||_alpha_i (slides 53-54)"
   - id: mdo.q_elastic.on
     value: 1499.88
     unit: '-'
@@ -69,7 +69,7 @@ entries:
     where: slide 74, table 'Optimization results with and without load alleviation system', row qelastic, column On
     kind: result
     tolerance: {rel: 0.05}
-    note: no unit printed and not defined on the slides; possibly the weight rho_elastic of the mixed-norm objective that the XDSM (slide 66, step 5) passes to the controller synthesis
+    note: "no unit printed and not defined on the slides; read as rho_elastic, which the XDSM (slide 66) passes from the optimiser (x) to the controller synthesis (step 5): the weight of the flexible channel z_flexible = {s, u} in the mixed-norm objective min ||T||_inf + sum_i rho_i ||T_zi w||_alpha_i (slides 53-54)"
   - id: mdo.q_rigid.off
     value: 90.63
     unit: '-'
@@ -77,7 +77,7 @@ entries:
     where: slide 74, table 'Optimization results with and without load alleviation system', row qrigid, column Off
     kind: result
     tolerance: {rel: 0.05}
-    note: no unit printed and not defined on the slides; possibly the weight rho_rigid of the XDSM (slide 66, step 5)
+    note: "no unit printed and not defined on the slides; read as rho_rigid, which the XDSM (slide 66) passes from the optimiser (x) to the controller synthesis (step 5): the weight of the rigid-body channel z_rigid = {e, u} in the mixed-norm objective (slides 53-54)"
   - id: mdo.q_rigid.on
     value: 75.71
     unit: '-'
@@ -85,7 +85,7 @@ entries:
     where: slide 74, table 'Optimization results with and without load alleviation system', row qrigid, column On
     kind: result
     tolerance: {rel: 0.05}
-    note: no unit printed and not defined on the slides; possibly the weight rho_rigid of the XDSM (slide 66, step 5)
+    note: "no unit printed and not defined on the slides; read as rho_rigid, which the XDSM (slide 66) passes from the optimiser (x) to the controller synthesis (step 5): the weight of the rigid-body channel z_rigid = {e, u} in the mixed-norm objective (slides 53-54)"
   - id: mdo.wing_mass.off
     value: 13378
     unit: kg

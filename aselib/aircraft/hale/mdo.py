@@ -804,3 +804,150 @@ def spar_tip_deflection(cfg: MDOConfig, tip_load: float = 1.0e4, wall: float = 0
     L = float(nodes[-1, 1] - nodes[0, 1])
     return SparCheck(tip_load, L, EI, float(disp[0, 2]), tip_load * L ** 3 / (3 * EI), float(abs(disp[0, 3])),
                      tip_load * L ** 2 / (2 * EI))
+
+
+# --------------------------------------------------------------------------------------------------------------
+# independent optimisations as sweep cases
+# --------------------------------------------------------------------------------------------------------------
+def optimise_case(case: tuple) -> OptimizationResult:
+    """One optimisation of a sweep: `case` = (settings, start), settings the keyword overrides of
+    :meth:`MDOConfig.from_file`, start a WingDesign or None (the baseline wing).
+
+    A module-level function of the case alone, so that independent optimisations can go through
+    aselib.pipeline.sweep.map_cases (each in its own process) with the same result as in this process.
+
+    Parameters
+    ----------
+    case : tuple of (dict, WingDesign or None)
+        The settings and the starting design.
+
+    Returns
+    -------
+    OptimizationResult
+        The optimum (:func:`optimise`).
+    """
+    settings, start = case
+    return optimise(MDOConfig.from_file(**settings), start)
+
+
+# --------------------------------------------------------------------------------------------------------------
+# the optimum's aerostructural solution with geometric nonlinearity (co-rotational beam, slides 69-72)
+# --------------------------------------------------------------------------------------------------------------
+@dataclass
+class CorotationalCheck:
+    """The converged loads of one aerostructural point applied to the wing's spar as a planar co-rotational beam.
+
+    Attributes
+    ----------
+    point : str
+        The aerostructural point (cruise, maneuver, gust).
+    y : numpy.ndarray
+        Beam nodes, root (0) to tip, m.
+    force : numpy.ndarray
+        Vertical nodal force of OpenAeroStruct's converged solution (aerodynamic loads plus structural weight), N.
+    deflection_oas, deflection_linear, deflection_nonlinear : numpy.ndarray
+        Vertical displacement of the nodes, m: OpenAeroStruct's (linear 6-DOF beam with torsion), the planar beam
+        linearised (first Newton step from the undeformed state), and the co-rotational solution (dead loads).
+    inboard_shift : numpy.ndarray
+        Inboard displacement of the nodes in the co-rotational solution, m (zero in a linear beam).
+    stress_linear, stress_nonlinear : numpy.ndarray
+        Bending stress of each element at the outer fibre, E r (theta_2 - theta_1) / L, Pa (OpenAeroStruct's
+        measure, without its axial and torsional terms), linear and co-rotational.
+    newton_iterations : int
+        Largest number of Newton iterations of a load step.
+    """
+
+    point: str
+    y: np.ndarray
+    force: np.ndarray
+    deflection_oas: np.ndarray
+    deflection_linear: np.ndarray
+    deflection_nonlinear: np.ndarray
+    inboard_shift: np.ndarray
+    stress_linear: np.ndarray
+    stress_nonlinear: np.ndarray
+    newton_iterations: int
+
+    @property
+    def tip_change(self) -> float:
+        """(nonlinear - linear) / linear tip deflection."""
+        return float(self.deflection_nonlinear[-1] / self.deflection_linear[-1] - 1)
+
+    @property
+    def peak_stress_change(self) -> float:
+        """(nonlinear - linear) / linear of the largest bending stress along the span."""
+        return float(np.max(np.abs(self.stress_nonlinear)) / np.max(np.abs(self.stress_linear)) - 1)
+
+
+def corotational_check(cfg: MDOConfig, design: WingDesign, point: str = "maneuver", *,
+                       n_steps: int = 10) -> CorotationalCheck:
+    """Re-solve the spar of a trimmed design with the co-rotational beam, under the converged loads of `point`.
+
+    OpenAeroStruct's beam is linear; the optima deflect about a third of the semispan at the limit manoeuvre. The
+    vertical nodal forces and the bending moments about the chordwise axis of the trimmed, converged point
+    (aerodynamic loads transferred to the spar plus the structural weight) are applied as dead loads to a planar co-rotational cantilever with the same nodes and
+    tube sections (EI, EA per element; aselib.structures.corotational_beam, slides 69-72), solved by Newton in
+    load steps. The linearised solution of the same beam must match OpenAeroStruct's deflection (same loads, same
+    sections; torsion is left out); the co-rotational one shows the
+    effect of geometric nonlinearity alone, with the loads held (no aerodynamic redistribution on the deformed
+    wing, dead directions: the lift does not tilt with the wing).
+
+    Parameters
+    ----------
+    cfg : MDOConfig
+        The optimisation's settings (load factors, material).
+    design : WingDesign
+        The design, e.g. an optimum's ``state.design``.
+    point : str, optional
+        "cruise", "maneuver" or "gust". Default "maneuver".
+    n_steps : int, optional
+        Load steps of the Newton solution. Default 10.
+
+    Returns
+    -------
+    CorotationalCheck
+        Deflections and stresses, linear and nonlinear.
+
+    Raises
+    ------
+    MDOError
+        For an unknown point or a failed aerostructural solve.
+    """
+    from aselib.structures import corotational_beam as cb
+
+    if point not in POINTS:
+        raise MDOError(f"point must be one of {POINTS}, got {point!r}")
+    wp = build_problem(cfg, driver=False)
+    wp.set_design(design)
+    trim_alphas(wp)
+    p = wp.prob
+    pt = f"AS_{point}"
+    loads = p.get_val(f"{pt}.coupled.wing.struct_states.total_loads.total_loads", units="N")[::-1]   # root -> tip
+    disp = p.get_val(f"{pt}.coupled.wing.disp", units="m")[::-1]
+    y = -p.get_val("wing.nodes", units="m")[::-1, 1]
+    radius = p.get_val("wing.radius", units="m").ravel()[::-1]
+    wall = p.get_val("wing.thickness", units="m").ravel()[::-1]
+    inertia = np.pi / 4 * (radius ** 4 - (radius - wall) ** 4)
+    area = np.pi * (radius ** 2 - (radius - wall) ** 2)
+    beam = cb.CorotationalBeam(np.column_stack([y - y[0], np.zeros_like(y)]), cfg.E * area, cfg.E * inertia)
+    force = loads[:, 2].copy()
+    f = np.zeros(beam.n_dof)
+    f[1::3] = force
+    f[2::3] = -loads[:, 3]          # moment about the chordwise axis x: the planar rotation (s, z) is about -x
+    fixed = [0, 1, 2]
+    free = np.setdiff1d(np.arange(beam.n_dof), fixed)
+    _, K0 = cb.assemble(beam, np.zeros(beam.n_dof))
+    u_lin = np.zeros(beam.n_dof)
+    u_lin[free] = np.linalg.solve(K0[np.ix_(free, free)], f[free])
+    sol = cb.solve_static(beam, f, fixed, n_steps=n_steps)
+    u = sol.final
+
+    def element_stress(v):
+        # OpenAeroStruct's measure: E r times the element's mean curvature (theta_2 - theta_1) / L (exact for
+        # the cubic element; in the co-rotational element the local rotations differ by the same amount)
+        return cfg.E * radius * np.diff(v[2::3]) / beam.L0
+
+    return CorotationalCheck(point=point, y=y - y[0], force=force, deflection_oas=disp[:, 2].copy(),
+                             deflection_linear=u_lin[1::3].copy(), deflection_nonlinear=u[1::3].copy(),
+                             inboard_shift=-u[0::3].copy(), stress_linear=element_stress(u_lin),
+                             stress_nonlinear=element_stress(u), newton_iterations=int(sol.iterations.max()))

@@ -5,8 +5,8 @@ The optimisation (aselib.aircraft.hale.mdo) sizes the wing statically; slide 76 
 stress envelopes of the OFF and ON designs in a manoeuvre and a gust. They need a dynamic model of each optimum:
 
 * :func:`design_aircraft`: aselib.aircraft.hale.structure.make_hale_aircraft with the optimum's span, planform area, wing
-  mass (the rest of the aircraft is the optimisation's fixed mass), its spar wall (piecewise constant per
-  OpenAeroStruct element) and twist (linear between its mesh nodes), and the spar tube radius of the optimisation
+  mass (the rest of the aircraft is the optimisation's fixed mass), its spar wall (linear between OpenAeroStruct's
+  element centres) and twist (linear between its mesh nodes), and the spar tube radius of the optimisation
   (OpenAeroStruct's tube fills the section depth, r = (t/c) c / 2, where notebook 02's tube is 13.97 % deep);
 * :func:`design_controllers`: for one design, notebook 04's "H2" tracking controller (no stress weight: load
   alleviation OFF; the exact LQR optimum of the tracking channel) and its nominal mixed H2/Hg controller
@@ -70,9 +70,13 @@ def design_aircraft(state: WingState, cfg: MDOConfig, n_modes: int = 6,
     if edges.shape != (wall.size + 1,) or twist.shape != edges.shape or abs(edges[0]) > 1e-9:
         raise ValueError("state: y_nodes (root to tip), thickness per element and twist per node do not match")
 
+    centres = 0.5 * (edges[:-1] + edges[1:])
+
     def spar_wall(eta):
-        element = np.clip(np.searchsorted(edges, eta, side="right") - 1, 0, wall.size - 1)
-        return wall[element]
+        # OpenAeroStruct's walls are its thickness B-spline sampled at its element centres: between the centres the
+        # wall is interpolated linearly (constant outside them), so that notebook 02's finer elements see a smooth
+        # wall and no steps at OpenAeroStruct's element boundaries (which would put a stress jump there)
+        return np.interp(eta, centres, wall)
 
     def wing_twist(eta):
         return np.interp(eta, edges, twist)
@@ -217,3 +221,140 @@ def fly_design(state: WingState, cfg: MDOConfig, weights: hd.HaleDesignWeights, 
     target = hd.hale_design_plant(simulation_model(speed), weights)
     poles = {name: hd.closed_loop_poles(K, controllers.plant, target) for name, K in controllers.gains.items()}
     return DesignFlight(ac_sim, span, responses, poles)
+
+
+def maneuver_load_reduction(responses: dict, speed: float) -> float:
+    """The fraction of the manoeuvre's stress above trim that the ON law removes, against the OFF law.
+
+    r = 1 - max_y(sigma_ON(y) - sigma_trim(y)) / max_y(sigma_OFF(y) - sigma_trim(y)), with sigma_law(y) the
+    spanwise envelope (maximum over time) of the manoeuvre flown with each law and sigma_trim(y) that of the
+    controls held at trim (no manoeuvre: the 1 g stress). In a linear closed loop both increments scale with the
+    command, so r does not depend on its size: it is the r of the optimisation's alleviated load factor
+    n_eff = 1 + (1 - r)(n - 1) (aselib.aircraft.hale.mdo.alleviated_load_factor) for a manoeuvre of this shape.
+
+    Parameters
+    ----------
+    responses : dict
+        :attr:`DesignFlight.responses` with the ("maneuver", speed, law) responses of the two laws and
+        :data:`CONTROLS_FIXED`.
+    speed : float
+        The manoeuvre's speed, m/s.
+
+    Returns
+    -------
+    float
+        The load reduction r (1 removes the whole increment; negative when the ON law raises the stress).
+
+    Raises
+    ------
+    KeyError
+        When a manoeuvre response of one of the three laws is missing.
+    """
+    env = {law: np.asarray(responses[("maneuver", speed, law)]["max_stress"], dtype=float)
+           for law in (LOAD_ALLEVIATION_OFF, LOAD_ALLEVIATION_ON, CONTROLS_FIXED)}
+    trim = env[CONTROLS_FIXED]
+    return float(1.0 - np.max(env[LOAD_ALLEVIATION_ON] - trim) / np.max(env[LOAD_ALLEVIATION_OFF] - trim))
+
+
+@dataclass
+class ControllerLoop:
+    """The alternating scheme of :func:`controller_in_the_loop`, one entry per outer iteration.
+
+    Attributes
+    ----------
+    reductions : numpy.ndarray
+        The manoeuvre load reduction r_k each optimisation was run with.
+    computed : numpy.ndarray
+        The reduction R(r_k) the ON law, synthesised on that optimum, delivers (:func:`maneuver_load_reduction`).
+    results : list of aselib.aircraft.hale.mdo.OptimizationResult
+        The optimum of each iteration.
+    responses : dict
+        The manoeuvre responses of the last optimum (:attr:`DesignFlight.responses`).
+    converged : bool
+        Whether |R(r_k) - r_k| <= tol at the last iteration.
+    tol : float
+        The tolerance on |R(r) - r|.
+    """
+
+    reductions: np.ndarray
+    computed: np.ndarray
+    results: list
+    responses: dict
+    converged: bool
+    tol: float
+
+    @property
+    def final(self):
+        """The last optimum (:class:`aselib.aircraft.hale.mdo.OptimizationResult`)."""
+        return self.results[-1]
+
+
+def controller_in_the_loop(settings: dict, start, fly: dict, r0: float, *, tol: float = 0.01,
+                           max_iter: int = 4) -> ControllerLoop:
+    """Optimum and controller to a fixed point: the manoeuvre load reduction computed, not assumed.
+
+    Slide 66 synthesises the controller inside the MDA for every candidate wing. Here the two alternate: (1) the
+    wing is optimised (aselib.aircraft.hale.mdo.optimise) with the manoeuvre load reduced by r_k; (2) on that
+    optimum the OFF and ON laws are synthesised (:func:`fly_design`: notebook 04's H2 and mixed H2/Hg designs on
+    notebook 02's model of this wing) and the manoeuvre flown, giving the reduction R(r_k) the ON law delivers
+    (:func:`maneuver_load_reduction`); (3) r_{k+1} = R(r_k) after the first step, then the secant step on
+    R(r) - r = 0 from the last two iterates (clipped to [0, 0.95]), each optimisation starting from the previous
+    optimum; stop when |R(r_k) - r_k| <= tol. Finite-difference gradients of R through SLSQP would cost one
+    synthesis and simulation per design variable per iteration; the alternation needs one per outer iteration.
+
+    Parameters
+    ----------
+    settings : dict
+        Overrides of aselib.aircraft.hale.mdo.MDOConfig.from_file (without ``maneuver_alleviation_reduction``,
+        which the loop sets); the gust keeps ``load_alleviation_reduction``.
+    start : aselib.aircraft.hale.mdo.WingDesign or None
+        The first optimisation's starting design (None: the baseline wing).
+    fly : dict
+        Keyword arguments of :func:`fly_design` other than the state and the settings (weights, model sizes,
+        speed, altitude, the manoeuvre case, its command, the gust shape, the ON law's stress weight factor).
+    r0 : float
+        The first manoeuvre load reduction, in [0, 1).
+    tol : float, optional
+        Tolerance on |R(r) - r|. Default 0.01.
+    max_iter : int, optional
+        Outer iterations at most. Default 4.
+
+    Returns
+    -------
+    ControllerLoop
+        Every iterate and whether it converged.
+
+    Raises
+    ------
+    ValueError
+        When `settings` sets the manoeuvre reduction itself, or `fly` has no manoeuvre case.
+    """
+    from aselib.aircraft.hale import mdo
+
+    if "maneuver_alleviation_reduction" in settings:
+        raise ValueError("settings must not set maneuver_alleviation_reduction: the loop computes it")
+    speed = fly["speed"]
+    if not any(c[0] == "maneuver" and c[1] == speed for c in fly["cases"]):
+        raise ValueError(f"fly['cases'] needs a manoeuvre at the design speed {speed} m/s")
+    rs, Rs, results = [], [], []
+    r, responses, converged = float(r0), {}, False
+    for k in range(max_iter):
+        cfg = mdo.MDOConfig.from_file(**settings, maneuver_alleviation_reduction=r)
+        res = mdo.optimise(cfg, start)
+        flight = fly_design(res.state, cfg, **fly)
+        R = maneuver_load_reduction(flight.responses, speed)
+        rs.append(r)
+        Rs.append(R)
+        results.append(res)
+        responses = flight.responses
+        start = res.state.design
+        if abs(R - r) <= tol:
+            converged = True
+            break
+        if k == 0:
+            r_next = R
+        else:
+            g0, g1 = Rs[-2] - rs[-2], R - r
+            r_next = r - g1 * (r - rs[-2]) / (g1 - g0) if g1 != g0 else R
+        r = float(np.clip(r_next, 0.0, 0.95))
+    return ControllerLoop(np.array(rs), np.array(Rs), results, responses, converged, tol)

@@ -130,3 +130,26 @@ def test_endurance_factor_objective_drives_cl_to_its_cap_and_rewards_weight(smal
     power_opt = small_optima[0.0][1].state
     assert res.state.endurance_factor > power_opt.endurance_factor
     assert res.state.wing_mass > power_opt.wing_mass
+
+
+def test_optimise_case_is_optimise_of_its_settings(small_optima):
+    c, ref = small_optima[0.4]
+    res = mdo.optimise_case((dict(num_y=7, n_twist_cp=2, n_thickness_cp=2, load_alleviation_reduction=0.4), None))
+    assert res.state.power == ref.state.power
+    np.testing.assert_array_equal(res.state.thickness, ref.state.thickness)
+
+
+def test_corotational_check_linear_beam_matches_openaerostruct_and_stiffens(small_optima):
+    """The planar beam linearised reproduces OpenAeroStruct's deflection under its own converged loads (two
+    implementations of one linear beam); the co-rotational solution under the same dead loads deflects less
+    (shortened moment arms) and moves the tip inboard by about the arc-length deficit int w'^2 / 2."""
+    c, res = small_optima[0.0]
+    chk = mdo.corotational_check(c, res.state.design, "maneuver")
+    np.testing.assert_allclose(chk.deflection_linear, chk.deflection_oas, rtol=0.02, atol=1e-3 * chk.y[-1])
+    assert chk.deflection_nonlinear[-1] < chk.deflection_linear[-1]
+    assert chk.tip_change < 0
+    slope = np.diff(chk.deflection_nonlinear) / np.diff(chk.y)
+    deficit = 0.5 * np.sum(slope ** 2 * np.diff(chk.y))
+    assert chk.inboard_shift[-1] == pytest.approx(deficit, rel=0.15)
+    with pytest.raises(mdo.MDOError, match="point"):
+        mdo.corotational_check(c, res.state.design, "landing")

@@ -35,8 +35,11 @@ def test_wing_of_the_dynamic_model_is_the_optimisation_s_wing(cfg, tapered_state
     assert ac.mass == pytest.approx(cfg.fixed_mass + st.wing_mass, rel=1e-9)
     half = st.design.span / 2
     mid = 0.5 * (ac.wing.y_edges[:-1] + ac.wing.y_edges[1:])
-    element = np.searchsorted(st.y_nodes / half, np.abs(mid) / half) - 1
-    np.testing.assert_allclose(ac.wall, st.thickness[element])
+    centres = 0.5 * (st.y_nodes[:-1] + st.y_nodes[1:]) / half
+    # the wall: OpenAeroStruct's element walls at its element centres, linear in between, constant outside
+    np.testing.assert_allclose(ac.wall, np.interp(np.abs(mid) / half, centres, st.thickness))
+    right = (mid / half > centres[0]) & (mid / half < centres[-1])          # one half wing, between the centres
+    assert np.all(np.abs(np.diff(ac.wall[right][np.argsort(mid[right])])) > 1e-6)   # no flat steps
     root_strip = np.argmin(np.abs(mid))
     tip_strip = np.argmax(np.abs(mid))
     assert ac.wing.incidence[tip_strip] - ac.wing.incidence[root_strip] < np.radians(-1.0)   # washed out
@@ -87,3 +90,43 @@ def test_fly_design_returns_the_two_laws_and_the_fixed_controls(cfg, tapered_sta
     climb = flight.responses[("maneuver", 80.0, md.LOAD_ALLEVIATION_OFF)]["altitude"]
     assert 0.5 < climb[-1] < 10.0                       # after 2 s the tracking law is on its way to 10 m
     assert all(np.max(p.real) < 1e-3 for p in flight.poles.values())
+
+
+def test_maneuver_load_reduction_is_the_removed_fraction_of_the_increment():
+    """ON = trim + 0.6 (OFF - trim) at every station removes 40 % of the increment above trim, whatever the trim."""
+    y = np.linspace(0, 1, 9)
+    trim = 1e8 * (1 - y) ** 2
+    off = trim + 2e8 * (1 - y)
+    responses = {("maneuver", 80.0, md.LOAD_ALLEVIATION_OFF): {"max_stress": off},
+                 ("maneuver", 80.0, md.LOAD_ALLEVIATION_ON): {"max_stress": trim + 0.6 * (off - trim)},
+                 ("maneuver", 80.0, md.CONTROLS_FIXED): {"max_stress": trim}}
+    assert md.maneuver_load_reduction(responses, 80.0) == pytest.approx(0.4, rel=1e-12)
+    responses[("maneuver", 80.0, md.LOAD_ALLEVIATION_ON)] = {"max_stress": off}
+    assert md.maneuver_load_reduction(responses, 80.0) == pytest.approx(0.0, abs=1e-12)
+    with pytest.raises(KeyError):
+        md.maneuver_load_reduction(responses, 70.0)
+
+
+def test_controller_loop_feeds_the_computed_reduction_back(cfg):
+    """Small wing problem, two outer iterations: the second optimisation uses R of the first; each optimum's
+    manoeuvre point flies at the load factor its r gives; R is recomputed from that optimum's own synthesis."""
+    from aselib.datafile import load_parameters
+
+    design04 = load_parameters(hd.DESIGN_FILE)
+    fly = dict(weights=hd.HaleDesignWeights.from_file(), n_synthesis_modes=int(design04.si("synthesis_model.n_modes")),
+               n_simulation_modes=int(design04.si("simulation_model.n_modes")), speed=80.0, altitude=2000.0,
+               cases=[("maneuver", 80.0, 20.0, 0.02)], altitude_command=100.0, gust_amplitude=1.0,
+               gust_length=100.0, gust_start=1.0, stress_weight_factor=100.0)
+    settings = dict(num_y=7, n_twist_cp=2, n_thickness_cp=2, load_alleviation_reduction=0.3)
+    loop = md.controller_in_the_loop(settings, None, fly, 0.3, tol=1e-9, max_iter=2)
+    assert loop.reductions.size == 2 and not loop.converged
+    assert loop.reductions[1] == pytest.approx(np.clip(loop.computed[0], 0, 0.95))
+    for r, R, res in zip(loop.reductions, loop.computed, loop.results):
+        assert res.state.point("maneuver").load_factor == pytest.approx(mdo.alleviated_load_factor(2.5, r))
+        assert res.state.point("gust").load_factor == pytest.approx(
+            mdo.alleviated_load_factor(res.state.n_gust, 0.3))
+    c_last = mdo.MDOConfig.from_file(**settings, maneuver_alleviation_reduction=float(loop.reductions[-1]))
+    again = md.fly_design(loop.final.state, c_last, **fly)
+    assert md.maneuver_load_reduction(again.responses, 80.0) == pytest.approx(loop.computed[-1], rel=1e-9)
+    with pytest.raises(ValueError, match="maneuver_alleviation_reduction"):
+        md.controller_in_the_loop({**settings, "maneuver_alleviation_reduction": 0.2}, None, fly, 0.3)
