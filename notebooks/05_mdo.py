@@ -306,7 +306,8 @@ factor_on = dyn.si("dynamics.stress_weight_factor_on")
 maneuver_case = ("maneuver", V_cruise, dyn.si("dynamics.maneuver_duration"), dyn.si("dynamics.maneuver_step"))
 loop_fly = dict(weights=weights04, n_synthesis_modes=n_syn, n_simulation_modes=n_sim, speed=V_cruise,
                 altitude=h_cruise, cases=[maneuver_case], altitude_command=h_step, gust_amplitude=gust_tas,
-                gust_length=1.0, gust_start=dyn.si("dynamics.gust_start_time"), stress_weight_factor=factor_on)
+                gust_length=1.0, gust_start=dyn.si("dynamics.gust_start_time"),   # no gust case in the loop
+                stress_weight_factor=factor_on)
 loop_settings = {k: v for k, v in settings.items() if k != "maneuver_alleviation_reduction"}
 loop_settings["load_alleviation_reduction"] = load_alleviation_reduction   # the gust keeps notebook 03's MPC value
 r_first = cfg_on.maneuver_reduction
@@ -698,8 +699,10 @@ for rid, value in (("mdo.spar_thickness.axis_min", both.min()), ("mdo.spar_thick
 # fibre (notebook 04's convention; the optimisation's constraint is OpenAeroStruct's von Mises stress, which also
 # counts the torsional shear, so the two measures are not identical).
 #
-# This is a check of the reduced-load route, not part of the optimisation: the wings were sized with the load
-# reduction r assumed, and here a real controller has to deliver it.
+# The ON wing is the controller loop's (section 4c): its manoeuvre reduction was computed with these same laws
+# (the same stress weight), so the manoeuvre here is a consistency check; its gust reduction (0.31) was assumed,
+# and the gust below shows that 04's laws cannot deliver it. The stress weight factor was chosen (2026-12-18) on the
+# assumed-r ON optimum, before the loop, and is kept as an input.
 
 # %%
 def fly(state, rho_factor):
@@ -843,8 +846,10 @@ for quantity, ys in curves.items():
 # %% [markdown]
 # ## 7. Sweep of the load reduction r
 #
-# How the optimum moves with the controller's effectiveness r (r = 0: OFF; 0.31: notebook 03's MPC; 0.42: the
-# talk's slide-44 MPC value). The sweep starts each run from the OFF optimum.
+# How the optimum moves with the controller's effectiveness r, assumed at both points (r = 0: OFF; 0.31: notebook
+# 03's MPC; 0.42: the talk's slide-44 MPC value): the named unknown of the bracketing statuses below, against which
+# the controller loop's optimum (computed manoeuvre r, gust 0.31) is set. The sweep starts each run from the OFF
+# optimum.
 
 # %%
 sweep = {0.0: off, load_alleviation_reduction: on_assumed}
@@ -934,6 +939,44 @@ out.result("mdo.sweep.wing_mass_reduction_at_max_r", 100 * (1 - states[-1].wing_
 print(f"computation time {time.perf_counter() - t_start:.1f} s")
 
 # %% [markdown]
+# ## 7b. What moved, and why
+#
+# Against the previous committed run (2026-12-19), in which the load reduction r = 0.31 was assumed at both points,
+# the dynamic model's wall was constant per OpenAeroStruct element, and q_elastic/q_rigid were not computed.
+
+# %%
+loop_why = "ON optimum from the controller loop (manoeuvre r computed, section 4c) instead of r = 0.31 assumed"
+wall_why = "dynamic model's wall linear between OpenAeroStruct's element centres (was stepped: stress jumps at steps)"
+moved = [["mdo.s_ref.on [m^2]", 212.53, on.S_planform, loop_why],
+         ["mdo.aspect_ratio.on", 20.406, on.aspect_ratio, loop_why],
+         ["mdo.wing_mass.on [kg]", 13411.2, on.wing_mass, loop_why],
+         ["mdo.endurance_factor.on", 32.636, on.endurance_factor, loop_why],
+         ["mdo.s_ref.reduction_pct [%]", 6.206, ours["mdo.s_ref.reduction_pct"], loop_why],
+         ["mdo.endurance_factor.improvement_pct [%]", 5.940, ours["mdo.endurance_factor.improvement_pct"], loop_why],
+         ["mdo.wing_mass.reduction_pct (span <= 55.35 m) [%]", 13.604, ours[WING],
+          "span-bounded ON optimum from its own controller loop"],
+         ["mdo.free_planform.wing_mass_reduction_pct [%]", 5.892, ours_free_wing, loop_why],
+         ["mdo.q_rigid.on / mdo.q_elastic.on", "not computed",
+          f"{weights04.rho_tracking:g} / {weights04.rho_stress * factor_on:g}",
+          "read as slide 66's synthesis weights rho_rigid, rho_elastic: ours are set, not optimised (differs)"],
+         ["mdo.dynamic.maneuver_peak_stress.off [MPa]", 467.39, peak(flights["OFF"], "maneuver", OFF_LAW) / 1e6,
+          wall_why],
+         ["mdo.dynamic.maneuver_peak_stress.on [MPa]", 381.30, peak(flights["ON"], "maneuver", ON_LAW) / 1e6,
+          wall_why + "; and the ON wing of the loop"],
+         ["mdo.dynamic.maneuver_stress_reduction_on_wing [%]", 31.41,
+          100 * (1 - peak(flights["ON"], "maneuver", ON_LAW) / peak(flights["ON"], "maneuver", OFF_LAW)),
+          wall_why + "; and the ON wing of the loop"],
+         ["mdo.dynamic.gust_peak_stress.on [MPa]", 436.03, peak(flights["ON"], "gust", FIXED) / 1e6,
+          wall_why + "; and the ON wing of the loop"],
+         ["mdo.controller_loop.* (new)", "", f"free {loop_free.computed[-1]:.3f}, span-bounded "
+          f"{loop_bounded.computed[-1]:.3f}", "manoeuvre load reduction computed by synthesis on each optimum"],
+         ["mdo.corotational_check.* (new)", "", f"tip {100 * checks['off'].tip_change:.1f} / "
+          f"{100 * checks['on'].tip_change:.1f} %, stress {100 * checks['off'].peak_stress_change:.1f} / "
+          f"{100 * checks['on'].peak_stress_change:.1f} % (OFF / ON)", "co-rotational re-solve of the optima's spars"]]
+out.table("what_moved", ["row", "previous run", "this run", "why"], moved, digits=5,
+          caption="What moved against the previous committed run, and why")
+
+# %% [markdown]
 # ## 8. Summary (default parameters)
 #
 # * The MDA pieces agree with answers nobody tuned: ERA recovers a known 5-state system (order, poles, Markov
@@ -945,35 +988,50 @@ print(f"computation time {time.perf_counter() - t_start:.1f} s")
 #   but *calibrated*, not reproduced: the non-wing mass comes from notebook 02's design mass, chosen to give the
 #   cruise C_L that this very column implies; the models differ besides (agreement in magnitude only). The wing is
 #   6.5 % heavier and the aspect ratio much higher (18 vs 14).
-# * ON (r = 0.31, notebook 03's MPC), the optimum is smaller, lighter, needs less power and has a higher endurance
-#   factor — the source's directions (the five direction claims hold, calibrated with the rows they rest on) — but
-#   by ~6 % each, not 14.5 / 41.5 / 21.7 %. Only the area reduction is bracketed by the sweep r = 0–0.75 (the
-#   source's 14.5 % at r ≈ 0.6, strictly inside; an effectiveness that notebook 03's MPC with prediction-error
-#   correction exceeds). With the planform fixed, the same controller saves 24 % of the spar mass: the free optimum spends most
-#   of the structural saving on span. The source's endurance-factor gain would need a 47 % higher cruise C_L ON,
-#   which its own table cannot give at one flight condition.
-# * The headline case (section 4b, span bounded by the source's OFF span 55.35 m): the wing is 13.6 % lighter ON
-#   at r = 0.31 (spar 16.4 %), 28.7 % at r = 0.6 (spar 35.7 %) and 36.6 % at r = 0.75 (spar 45.7 %) — nearer the
-#   source's 41.5 %, which the sweep r = 0-0.75 does not reach (`mdo.wing_mass.reduction_pct`: differs; it was the
-#   free planform's 5.9 % before, now `mdo.free_planform.wing_mass_reduction_pct`). Its aspect ratio stays above the
-#   source's (16.6 OFF, 17.6 ON, against 14): the span bound alone does not fix the area.
-# * Slide 76, flown (section 6b). Rebuilt as flexible aircraft (the two structural models agree on the wing mass
-#   to 0.001 %) and flown through notebook 04's 100 m climb by its H2 tracking law, both optima pull about 2.8 g,
-#   beyond the 2.5 g they were sized for: the OFF wing peaks at 467 MPa against its 381 MPa allowable. The ON wing,
-#   sized for loads reduced by r = 0.31, needs its controller: the H2/Hg law with the stress weight raised 100-fold
-#   over notebook 04's holds it at the allowable (-31 % against H2 on the same wing). That 31 % is where the weight
-#   was set (the smallest factor of the sweep reaching the allowable), not an independent confirmation of r; with
-#   notebook 04's own weight the reduction is 4 %. In the Pratt-shaped design gust (50 ft/s EAS, 25 chords) neither
-#   of 04's state-feedback laws is usable (elevator demands of 50-245 deg in the linear loop); with the controls held
-#   both wings exceed the allowable (OFF by 2 %, ON by 14 %: the ON wing was credited with gust alleviation these
-#   laws do not give), and the dynamic load factor is 7-12 % above Pratt's static one. So the dynamic check supports
-#   the ON design in the manoeuvre, with a retuned controller, and not in the gust.
-# * Not done: the controller synthesis inside the loop (slide 66 step 5, hence q_elastic/q_rigid stay
-#   not-reproducible: the load reduction r is still an input, not computed per candidate wing), a gust-load
-#   alleviation law for the design gust (notebook 03's MPC on each optimum), the unsteady panel aerodynamics, and
-#   the co-rotational beam inside the aerostructural loop: OpenAeroStruct's beam is linear, yet the optima deflect
-#   about 26 % (OFF) and 31 % (ON) of the semispan at the limit manoeuvre — the regime where the source's
-#   co-rotational beam matters, so the manoeuvre stresses carry a geometric-nonlinearity error not quantified here.
+# * The source's endurance-factor gain would need a 47 % higher cruise C_L ON, which its own table cannot give at
+#   one flight condition; slide 77's flying wing is not described anywhere in the talk.
+# * The numbers of this run that the controller loop, the co-rotational check and the smooth wall set are below
+#   (computed, so that the text cannot drift from the tables); "what moved" is the table of section 7b.
+
+# %%
+from IPython.display import Markdown, display
+
+lf, lb = loop_free, loop_bounded
+lines = [
+    f"* **Controller in the loop** (section 4c). The manoeuvre load reduction the ON law (notebook 04's mixed "
+    f"H2/Hg design on notebook 02's model of each optimum) delivers: free planform R = {lf.computed[-1]:.3f} after "
+    f"{lf.reductions.size} outer iterations ({'converged' if lf.converged else 'not converged'}, |R - r| = "
+    f"{abs(lf.computed[-1] - lf.reductions[-1]):.2g}); span bounded by {source_span_max:g} m R = "
+    f"{lb.computed[-1]:.3f} after {lb.reductions.size} ({'converged' if lb.converged else 'not converged'}, "
+    f"|R - r| = {abs(lb.computed[-1] - lb.reductions[-1]):.2g}); notebook 03's 0.31 was assumed before. The gust "
+    f"keeps 0.31 (04's laws cannot fly the design gust).",
+    f"* **ON against OFF, free planform**: S_ref {on.S_planform:.1f} vs {off.S_planform:.1f} m^2 (reduction "
+    f"{ours['mdo.s_ref.reduction_pct']:.1f} % on the source's basis; source 14.5 %), wing "
+    f"{on.wing_mass:.0f} vs {off.wing_mass:.0f} kg ({ours_free_wing:.1f} % lighter), AR {on.aspect_ratio:.2f}, "
+    f"endurance factor {ours['mdo.endurance_factor.improvement_pct']:+.1f} % (source +21.7 %).",
+    f"* **Headline case, span <= {source_span_max:g} m**: the wing is {ours[WING]:.1f} % lighter ON (spar "
+    f"{100 * (1 - b_on.spar_mass / b_off.spar_mass):.1f} %), AR {b_off.aspect_ratio:.2f} OFF and "
+    f"{b_on.aspect_ratio:.2f} ON; the source's 41.5 % against the sweep r = 0-{max(rb):g} of "
+    f"{min(bounded_swept):.1f}-{max(bounded_swept):.1f} %.",
+    f"* **q_rigid, q_elastic**: read as slide 66's synthesis weights rho_rigid, rho_elastic (slides 53-54, 66); "
+    f"ours are {weights04.rho_tracking:g} and {weights04.rho_stress * factor_on:g} (ON; 0 OFF), set, not "
+    f"optimised, in another normalisation: differs (source 75.71, 1499.88).",
+    f"* **Geometric nonlinearity** (section 4d): under the limit-manoeuvre loads held as dead loads, the "
+    f"co-rotational spar deflects {100 * checks['off'].tip_change:.1f} % (OFF) and "
+    f"{100 * checks['on'].tip_change:.1f} % (ON) at the tip against the linear beam, and its peak bending stress "
+    f"changes by {100 * checks['off'].peak_stress_change:.1f} % and {100 * checks['on'].peak_stress_change:.1f} %: "
+    f"the linear optimisation's stress constraint is conservative by that much under dead loads; the lift tilting "
+    f"with the wing and the aerodynamic redistribution on the deformed wing are not included.",
+    f"* **Slide 76, flown**: with the smooth wall the envelopes have no steps; the manoeuvre peaks are "
+    f"{peak(flights['OFF'], 'maneuver', OFF_LAW) / 1e6:.0f} MPa (OFF wing, OFF law) and "
+    f"{peak(flights['ON'], 'maneuver', ON_LAW) / 1e6:.0f} MPa (ON wing, ON law) against the "
+    f"{on.sigma_allow / 1e6:.0f} MPa allowable; with the controls held, the design gust gives "
+    f"{peak(flights['OFF'], 'gust', FIXED) / 1e6:.0f} and {peak(flights['ON'], 'gust', FIXED) / 1e6:.0f} MPa.",
+    "* **Not done**: the gust reduction from a controller synthesised on each wing (a gust-load alleviation law "
+    "for the design gust, e.g. notebook 03's MPC), the rho weights as design variables, the unsteady panel "
+    "aerodynamics, and the co-rotational beam inside the aerostructural loop (follower aerodynamic loads)."]
+display(Markdown("\n".join(lines)))
+print("\n".join(lines))
 
 # %%
 out.finish()

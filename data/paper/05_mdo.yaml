@@ -2,7 +2,7 @@
 # 02_unified_eom_hale.yaml). Values as printed (units as printed), typos noted. Slides 66-73 print algorithms and
 # diagrams only (XDSM step numbers are not data). Slides 75-76 are figures: their axis ranges are figure-read values.
 notebook: 05_mdo
-verdict: "The slide-74 optimisation is rebuilt on OpenAeroStruct with a stand-in aircraft whose mass is calibrated to slide 74's C_L: the OFF magnitudes match (calibrated) and every direction of change with load alleviation holds, but not the sizes (about 6 % for the area and the endurance factor instead of 14.5 and 21.7 %; the wing 13.6 % lighter instead of 41.5 % with the span bounded at the source's 55.35 m, 5.9 % with a free planform; only the area reduction is bracketed by the load-reduction sweep); q_elastic, q_rigid and the flying wing cannot be reproduced."
+verdict: "The slide-74 optimisation is rebuilt on OpenAeroStruct with a stand-in aircraft whose mass is calibrated to slide 74's C_L, and notebook 04's controller is synthesised on notebook 02's model of each optimum in a loop that computes the manoeuvre load reduction (alternating with the optimisation to a fixed point): the OFF magnitudes match (calibrated) and the directions of change with load alleviation hold, but not the sizes (area, endurance factor, and the wing mass with the span bounded at the source's 55.35 m, all short of 14.5, 21.7 and 41.5 %); q_elastic and q_rigid, read as the synthesis weights of slide 66, are set rather than optimised and differ; the flying wing cannot be reproduced."
 sources:
   talk: 'H. H. T. Liu, Active Control for Very Flexible Aircraft: An Aeroservoelastic Modeling and Control Study, talk (100 slides), University of Toronto Institute for Aerospace Studies, 5 August 2014'
 entries:
