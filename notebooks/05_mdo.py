@@ -764,8 +764,8 @@ for label, law, style in (("OFF", OFF_LAW, "--"), ("ON", ON_LAW, "-")):
     eta = fl.span.y / (st.design.span / 2)
     axes[0, 0].plot(m["t"], 1 + m["load_factor"], style, label=f"Load alleviation: {label}")
     axes[1, 0].plot(m["t"], h_cruise + m["altitude"], style)
-    axes[0, 1].plot(eta, g["max_stress"], style + ".", label=f"{label} wing, controls fixed")
-    axes[1, 1].plot(eta, m["max_stress"], style + ".")
+    axes[0, 1].plot(eta, g["max_stress"], linestyle=style, marker=".", label=f"{label} wing, controls fixed")
+    axes[1, 1].plot(eta, m["max_stress"], linestyle=style, marker=".")
     tag = label.lower()
     arrays.update({"t_maneuver": m["t"], f"load_factor_{tag}": 1 + m["load_factor"],
                    f"altitude_{tag}": h_cruise + m["altitude"], f"eta_{tag}": eta,
@@ -973,6 +973,10 @@ moved = [["mdo.s_ref.on [m^2]", 212.53, on.S_planform, loop_why],
          ["mdo.corotational_check.* (new)", "", f"tip {100 * checks['off'].tip_change:.1f} / "
           f"{100 * checks['on'].tip_change:.1f} %, stress {100 * checks['off'].peak_stress_change:.1f} / "
           f"{100 * checks['on'].peak_stress_change:.1f} % (OFF / ON)", "co-rotational re-solve of the optima's spars"]]
+for row in moved:              # a row whose value stayed (to 1e-3) did not move: say so, and why
+    if isinstance(row[1], float) and abs(row[2] - row[1]) <= 1e-3 * abs(row[1]):
+        row[3] = (f"unchanged: the loop's computed manoeuvre r ({loop_free.computed[-1]:.3f}) equals the assumed "
+                  f"{r_first:g} within the loop's tolerance, so the first optimum is the fixed point")
 out.table("what_moved", ["row", "previous run", "this run", "why"], moved, digits=5,
           caption="What moved against the previous committed run, and why")
 
