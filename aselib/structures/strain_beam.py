@@ -60,6 +60,10 @@ _SERIES_MATRIX = np.column_stack([_A_SER, _B_SER, _C_SER, _C1_SER, _C2_SER, _C3_
 
 _NAMES = ("a", "b", "c", "c1", "c2", "c3", "c4", "d")
 _KERNEL_SERIES = np.ascontiguousarray(_SERIES_MATRIX[:, [0, 1, 2, 7, 6]])      # a, b, c, d, c4 for strain_kernels
+# Exported on purpose for compiled kernels of other packages that evaluate the kinematics themselves
+# (aselib.aircraft.bwb.compiled): the series table and the theta^2 below which it is used.
+KERNEL_SERIES = _KERNEL_SERIES
+SERIES_LIMIT = _SERIES_LIMIT
 
 
 def _coefficients(x):
@@ -899,6 +903,46 @@ class StrainBeam:
         """Indices of the stations that carry mass (Gauss points of sections with mass, nodes with lumped masses):
         the stations the mass matrix and the gravity loads are summed over. Integer array, ascending."""
         return self._mass_stations
+
+    @property
+    def member_tree(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The member tree as arrays, for compiled kernels outside this module (e.g. a whole-model residual).
+
+        Returns
+        -------
+        parent : numpy.ndarray of int64, shape (n_elements,)
+            Each element's parent element, -1 at the base.
+        parent_at_end : numpy.ndarray of bool, shape (n_elements,)
+            Whether the element attaches at its parent's end (else at its start, where the parent's own strains
+            do not move it).
+        ancestors : numpy.ndarray of bool, shape (n_elements, n_elements)
+            ``ancestors[e, a]``: element a's strains move element e.
+        """
+        return self._parent, self._parent_at_end, self._anc
+
+    def jacobian_columns(self, free, base_components) -> tuple[np.ndarray, np.ndarray]:
+        """Where each strain and base twist goes in the Jacobians of :meth:`kinematics` (checked and memoised).
+
+        Parameters
+        ----------
+        free : array_like of int or None
+            The strains kept as coordinates, in column order; None keeps all.
+        base_components : array_like of int
+            The base-frame twist components (0..5) appended after the strains.
+
+        Returns
+        -------
+        columns : numpy.ndarray of int64, shape (n_strains,)
+            Output column of every strain, -1 if left out.
+        base : numpy.ndarray of int64
+            The base-frame twist components.
+
+        Raises
+        ------
+        ValueError
+            If the free strains are not distinct integer indices of this beam, or a base component is outside 0..5.
+        """
+        return self._jacobian_columns(free, base_components)
 
     @property
     def station_inertias(self) -> np.ndarray:

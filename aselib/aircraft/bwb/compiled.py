@@ -48,17 +48,19 @@ class CompiledResidual:
             raise TypeError(f"CompiledResidual needs a FlexibleAircraftBase model, got {type(model).__name__}")
         self.model = model
         beam, aero = model.beam, model.aero
+        data = model.kernel_data()
+        parent, parent_at_end, ancestors = beam.member_tree
         nz = model.nf + model.nrb
-        stations = np.concatenate([model._ms, aero.stations]).astype(np.int64)
-        self._mass_pos = np.arange(len(model._ms), dtype=np.int64)
-        self._strip_pos = len(model._ms) + np.arange(aero.n_strips, dtype=np.int64)
-        columns, base = beam._jacobian_columns(model.free, model._rb)
+        stations = np.concatenate([data["mass_stations"], aero.stations]).astype(np.int64)
+        self._mass_pos = np.arange(len(data["mass_stations"]), dtype=np.int64)
+        self._strip_pos = len(data["mass_stations"]) + np.arange(aero.n_strips, dtype=np.int64)
+        columns, base = beam.jacobian_columns(model.free, data["rigid_components"])
         # the columns a station's Jacobian can have: strains of its own element and of its ancestors, then B's
         st_elem = beam.st_elem[stations].astype(np.int64)
         cols = np.full((len(stations), nz), -1, dtype=np.int64)
         ncols = np.zeros(len(stations), dtype=np.int64)
         for p, el in enumerate(st_elem):
-            moving = [e2 for e2 in range(beam.n_elements) if e2 == el or beam._anc[el, e2]]
+            moving = [e2 for e2 in range(beam.n_elements) if e2 == el or ancestors[el, e2]]
             c = sorted(int(columns[4 * e2 + k]) for e2 in moving for k in range(4) if columns[4 * e2 + k] >= 0)
             c += list(range(nz - len(base), nz))
             cols[p, :len(c)] = c
@@ -68,19 +70,19 @@ class CompiledResidual:
         flap[on] = np.asarray(model.flap_columns())[aero.flap_id[on]]
         self._args = dict(
             free=model.free.astype(np.int64), eps0=np.asarray(beam.eps0, float), n_rb=model.nrb,
-            elem_length=beam.elem_length, parent=beam._parent, parent_at_end=beam._parent_at_end,
-            ancestors=beam._anc, st_elem=st_elem, st_s=np.asarray(beam.st_s[stations], float),
+            elem_length=beam.elem_length, parent=parent, parent_at_end=parent_at_end,
+            ancestors=ancestors, st_elem=st_elem, st_s=np.asarray(beam.st_s[stations], float),
             columns=columns, base=base, st_cols=cols, st_ncols=ncols, mass_pos=self._mass_pos,
-            Mb=np.ascontiguousarray(model._Mb), strip_pos=self._strip_pos, Ma=np.ascontiguousarray(model.Ma),
-            K=np.ascontiguousarray(model._K), C=np.ascontiguousarray(model._C), thrust_row=model._thrust_row,
+            Mb=np.ascontiguousarray(data["station_inertias"]), strip_pos=self._strip_pos, Ma=np.ascontiguousarray(model.Ma),
+            K=np.ascontiguousarray(data["stiffness"]), C=np.ascontiguousarray(data["damping"]), thrust_row=data["thrust_row"],
             thrust_input=model.nc, g=model.g, strip_control=flap,
             b=aero.b, d=aero.d, width=aero.width, cla=aero.cla, cm0=aero.cm0, cd0=aero.cd0, cl_d=aero.cl_d,
             cm_d=aero.cm_d, cd_d=aero.cd_d, rho=float(model.rho), inflow_b=aero.inflow.b, inflow_c=aero.inflow.c,
-            inflow_A_inv=np.ascontiguousarray(model._inflow_A_inv), lam_start=model.index["lam"].start,
-            fd_step=flight._FD_STEP)
+            inflow_A_inv=np.ascontiguousarray(data["inflow_A_inv"]), lam_start=model.index["lam"].start,
+            fd_step=flight.FD_STEP)
         self._G = {np.dtype(float): np.ascontiguousarray(beam.elem_G, dtype=float),
                    np.dtype(complex): np.ascontiguousarray(beam.elem_G, dtype=complex)}
-        self._series = (strain_beam._KERNEL_SERIES, strain_beam._SERIES_LIMIT)
+        self._series = (strain_beam.KERNEL_SERIES, strain_beam.SERIES_LIMIT)
         self._kinematic = np.ones(model.nx, bool)      # the attitude entries, filled by the model's own rates
         self._kinematic[:2 * model.nf + model.nrb] = False
         self._kinematic[model.index["lam"]] = False

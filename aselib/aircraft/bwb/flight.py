@@ -47,6 +47,7 @@ from aselib.aero.strip import StripAerodynamics, model_from_dict
 
 G0 = 9.80665
 _FD_STEP = 1e-6                  # h * |eps_dot| of the central difference for Jdot (exact under an outer complex step)
+FD_STEP = _FD_STEP               # exported on purpose: a compiled residual must take the same difference
 
 
 def _gram(J, MJ):
@@ -575,6 +576,21 @@ class FlexibleAircraftBase:
         lamd = np.einsum("ij,bkj->bki", self._inflow_A_inv, rl).reshape(Bn, ns * N)
         xdot = np.concatenate([qd, zd, self.kinematic_rates(x, beta, Rb), lamd], axis=1)
         return xdot, Q
+
+    def kernel_data(self) -> dict:
+        """The model's assembled arrays, for a compiled residual that evaluates :meth:`evaluate` in one kernel
+        (aselib.aircraft.bwb.compiled); read-only views, not copies.
+
+        Returns
+        -------
+        dict
+            ``mass_stations`` (the beam stations carrying mass), ``rigid_components`` (base twist components that
+            are coordinates), ``station_inertias`` (6 x 6 per mass station), ``stiffness``, ``damping`` (over the free
+            strains), ``thrust_row`` (the generalised-force row of the thrust), ``inflow_A_inv`` (the inverse of the
+            inflow model's mass matrix).
+        """
+        return dict(mass_stations=self._ms, rigid_components=self._rb, station_inertias=self._Mb, stiffness=self._K,
+                    damping=self._C, thrust_row=self._thrust_row, inflow_A_inv=self._inflow_A_inv)
 
     def flap_columns(self):
         """Columns of the inputs that are control surfaces (the thrust is the last input).
