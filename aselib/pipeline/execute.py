@@ -89,6 +89,24 @@ class RunResult:
     archive: bytes | None = None     # the outputs, zipped, when the worker does not share the target folder
 
 
+def kill_process_group(pid: int) -> None:
+    """Kill a kernel and every process it started (its sweep workers): its whole process group when it leads one,
+    else the process alone. A process already gone is not an error.
+
+    Parameters
+    ----------
+    pid : int
+        The kernel's process id.
+    """
+    try:
+        if os.getpgid(pid) == pid:
+            os.killpg(pid, signal.SIGKILL)
+        else:
+            os.kill(pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
 def _meaningful_line(source: str) -> str:
     """The first line of a cell that says what it does: not blank, not a comment, not an import or a timer."""
     lines = [line.strip() for line in source.splitlines()]
@@ -237,9 +255,17 @@ def execute_notebook(notebook_path: str, staging: str | None, executed: str, par
         if progress is not None and RUNNER_TAG not in cell.metadata.get("tags", []):
             progress("cell", cell=numbers[cell_index], cells=total, line=_meaningful_line(cell.source))
 
+    def on_notebook_start(**_):
+        # The kernel leads a process group of its own (jupyter_client starts it in a new session), which its sweep
+        # workers join: the driver kills that group on a stop, so nothing the notebook started outlives the run.
+        pid = getattr(getattr(client.km, "provisioner", None), "pid", None)
+        if progress is not None and pid:
+            progress("kernel", pid=int(pid))
+
     client = NotebookClient(nb, timeout=math.ceil(timeout), kernel_name="python3",   # nbclient wants whole seconds
                             resources={"metadata": {"path": cwd}}, extra_arguments=arguments,
-                            on_cell_execute=on_cell_execute, record_timing=False)
+                            on_cell_execute=on_cell_execute, on_notebook_start=on_notebook_start,
+                            record_timing=False)
     status, message = "ran", ""
     finished = threading.Event()
 
@@ -253,7 +279,7 @@ def execute_notebook(notebook_path: str, staging: str | None, executed: str, par
                 provisioner = getattr(client.km, "provisioner", None)
                 pid = getattr(provisioner, "pid", None)
                 if pid:
-                    os.kill(pid, signal.SIGKILL)
+                    kill_process_group(pid)
                 return
 
     if should_stop is not None:

@@ -379,6 +379,7 @@ class LocalBackend:
         self.pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_worker_init,
                                            initargs=(self.queue,))
         self.shares_folder = True
+        self.kernels: dict[str, int] = {}     # slug -> its kernel's process id (the leader of its process group)
 
     def submit(self, slug, *args, **kwargs):
         """Run one notebook in a worker process.
@@ -409,12 +410,22 @@ class LocalBackend:
 
         while True:
             try:
-                yield self.queue.get_nowait()
+                event = self.queue.get_nowait()
             except (queue_module.Empty, OSError, ValueError):
                 return
+            if event[1] == "kernel":
+                self.kernels[event[0]] = event[3]["pid"]
+            yield event
 
     def stop(self) -> None:
-        """Kill the worker processes (their kernels die with them) and cancel what has not started."""
+        """Kill the kernels with everything they started (their process groups), then the worker processes, and
+        cancel what has not started."""
+        from aselib.pipeline.execute import kill_process_group
+
+        for _ in self.events():       # a kernel that started since the driver last looked
+            pass
+        for pid in self.kernels.values():
+            kill_process_group(pid)
         for process in list(getattr(self.pool, "_processes", {}).values()):
             try:
                 process.kill()

@@ -64,6 +64,26 @@ def _worker_start(record_root: str | None) -> None:
         os.environ[name] = "1"
     if record_root:
         install_recorder(record_root)
+    _die_with_parent()
+
+
+def _die_with_parent(poll_seconds: float = 0.5) -> None:
+    """Exit this worker process when the process that started it (a notebook's kernel) is gone.
+
+    A pool's worker busy in a long case never reads its queue, so it would run on as an orphan after its kernel was
+    killed (a stopped runner, a Dask task's stop): a daemon thread watches the parent's process id instead."""
+    import threading
+    import time
+
+    parent = os.getppid()
+
+    def watch() -> None:
+        while True:
+            time.sleep(poll_seconds)
+            if os.getppid() != parent:
+                os._exit(1)
+
+    threading.Thread(target=watch, daemon=True, name="aselib-parent-watch").start()
 
 
 def _run_case(payload: bytes, case_payload: bytes, record_root: str | None):

@@ -133,6 +133,45 @@ def test_interrupted_run_leaves_previous_outputs_and_no_staging(populated, inher
     assert not list(populated.glob("01_tiny--*")), "an interrupted override run left a folder"
 
 
+def _alive(pid: int) -> bool:
+    """Whether a process runs (a zombie waiting for its reaper counts as gone)."""
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (FileNotFoundError, ProcessLookupError):
+        return False
+    return state != "Z"
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_stopped_run_leaves_no_kernel_or_sweep_worker_behind(tmp_path, signum):
+    # The kernel and the two sweep workers of a notebook busy in map_cases write their process ids; after the stop
+    # none of them may still run (the sweep workers used to run on as orphans until their case ended).
+    pid_file = tmp_path / "pid"
+    env = dict(os.environ)
+    env.pop("ASELIB_OUTPUT_DIR", None)
+    proc = subprocess.Popen([sys.executable, "-m", "aselib.pipeline.reproduce", "--notebooks-dir",
+                             str(FIXTURE_NOTEBOOKS.parent / "interrupt_notebooks"), "--out", str(tmp_path / "out"),
+                             "--force", "-j", "1", "-p", "pid_file", repr(str(pid_file))], cwd=REPO_ROOT, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    files = [pid_file, pid_file.with_name("pid.0"), pid_file.with_name("pid.1")]
+    deadline = time.time() + 120
+    while time.time() < deadline and not all(f.exists() and f.read_text() for f in files):
+        time.sleep(0.1)
+    assert all(f.exists() for f in files), "the notebook's sweep never started"
+    pids = [int(f.read_text()) for f in files]
+    assert all(_alive(pid) for pid in pids)
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    deadline = time.time() + 10
+    while time.time() < deadline and any(_alive(pid) for pid in pids):
+        time.sleep(0.1)
+    survivors = [pid for pid in pids if _alive(pid)]
+    for pid in survivors:
+        os.kill(pid, signal.SIGKILL)
+    assert not survivors, f"processes {survivors} (of kernel {pids[0]}, workers {pids[1:]}) outlived the stopped run"
+
+
 # Kills the worker that runs the kernel, then writes (as a notebook mid-cell would) a moment later, next to `out/`.
 KILL_OWN_WORKER = """import os, pathlib, signal
 survivor = pathlib.Path(os.environ["ASELIB_OUTPUT_DIR"]).parents[2] / "kernel-outlived-worker"

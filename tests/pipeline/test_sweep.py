@@ -5,6 +5,8 @@ import json
 import os
 import subprocess
 import sys
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -109,3 +111,38 @@ print(json.dumps({{"texts": texts, "files": recorder.snapshot()["files"]}}))
     found = json.loads(done.stdout.strip().splitlines()[-1])
     assert found["texts"] == ["a.yaml", "b.yaml"]
     assert {"a.yaml", "b.yaml"} <= set(found["files"])
+
+
+def test_sweep_workers_exit_when_their_parent_is_killed(tmp_path):
+    # A worker busy in a long case never reads its queue: it must notice that its parent (a notebook's kernel)
+    # is gone and exit, not run on as an orphan.
+    script = (
+        "import os, pathlib, time, sys\n"
+        "from aselib.pipeline.sweep import map_cases\n"
+        f"out = pathlib.Path({str(tmp_path)!r})\n"
+        "def case(c):\n"
+        "    (out / f'w{c}').write_text(str(os.getpid()))\n"
+        "    time.sleep(300)\n"
+        "map_cases(case, [0, 1], workers=2)\n")
+    parent = subprocess.Popen([sys.executable, "-c", script], cwd=REPO_ROOT)
+    files = [tmp_path / "w0", tmp_path / "w1"]
+    deadline = time.time() + 60
+    while time.time() < deadline and not all(f.exists() and f.read_text() for f in files):
+        time.sleep(0.1)
+    pids = [int(f.read_text()) for f in files]
+    parent.kill()
+    parent.wait()
+
+    def alive(pid):
+        try:
+            return (Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]) != "Z"
+        except FileNotFoundError:
+            return False
+
+    deadline = time.time() + 10
+    while time.time() < deadline and any(alive(p) for p in pids):
+        time.sleep(0.1)
+    survivors = [p for p in pids if alive(p)]
+    for p in survivors:
+        os.kill(p, 9)
+    assert not survivors, f"sweep workers {survivors} outlived their parent"
