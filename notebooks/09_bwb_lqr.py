@@ -37,7 +37,8 @@
 #   meaningless.
 # * **Time responses come from the nonlinear model** (`aselib.aircraft.bwb.simulation`): the ROS2 Rosenbrock W-method
 #   on a fixed 2.5 ms grid with the closed-loop linearisation as its matrix, recomputed after large motion (the
-#   stiff high bending and torsion modes are damped out, not resolved), all cases in one batch, the LQR in the loop
+#   stiff high bending and torsion modes are damped out, not resolved), each case on its own (the independent runs
+#   and sweeps go to parallel processes through `aselib.pipeline.sweep.map_cases`), the LQR in the loop
 #   with the elevon command clipped at ±30 deg about trim and a 20 ms first-order elevon servo (assumptions: the
 #   thesis prints no limit and models no actuator; without a servo the LQR loop has a 3e5 rad/s pole and a clipped
 #   elevon turns it into a bang-bang loop that fixed-step integration does not follow; with it the closed-loop
@@ -115,6 +116,7 @@ period_window = 4.0                   # s (thesis: 'in the first four seconds')
 roll_kick_rate_deg_s = 2.0            # deg/s, initial roll rate of the whole-aircraft run (assumption: a small kick)
 roll_kick_duration_s = 10.0           # s
 roll_kick_step_s = 0.005              # s, ROS2 step of that run
+simulation_batches = 4                # lockstep batches of the nonlinear runs, run in parallel (speed only)
 
 # %%
 import time
@@ -131,6 +133,7 @@ from aselib.aircraft.bwb.variants import ModelSettings
 from aselib.pipeline.compare import PORTABLE_ATOL_SCALE
 from aselib.dynamics.gusts import dryden_scales
 from aselib.pipeline.outputs import DATA_DIR, NotebookOutputs
+from aselib.pipeline.sweep import map_cases
 
 out = NotebookOutputs("09_bwb_lqr")
 MODEL = DATA_DIR / "09_bwb_lqr_model.yaml"
@@ -216,7 +219,7 @@ for i, (f, ref) in enumerate(zip(antisymmetric_hz, UM_NAST_ANTISYMMETRIC_HZ)):
 
 # %%
 cal = ff.calibrate_flat_bending(build, calibration_factors, target_instability_speed, calibration_search_speeds,
-                                xtol=calibration_xtol)
+                                xtol=calibration_xtol, mapper=map_cases)     # the factors in parallel processes
 fig, ax = plt.subplots(figsize=(7, 4.2))
 ax.plot(cal.factors, cal.speeds, "o-", label="instability speed (ours)")
 ax.axhline(target_instability_speed, color="k", ls="--", lw=1, label="thesis: 112 m/s")
@@ -310,10 +313,10 @@ search_grid = [90.0, 110.0, 135.0, 160.0, 185.0, 210.0]
 SENSITIVITY = [("baseline (factor 1, 6096 m)", float(cal.speeds[list(cal.factors).index(1.0)]),
                 float(cal.frequencies[list(cal.factors).index(1.0)]), False),
                ("sea level", U_sl, w_sl, True), ("sea level; " + NORMAL_SL.describe(), U_sl_n, w_sl_n, True)]
-for changes in sensitivity_cases:
-    case = HEADLINE.with_changes(*changes)
-    SENSITIVITY.append((case.describe(), *ff.instability_speed_search(case.build(DATA), search_grid,
-                                                                      xtol=sensitivity_xtol), "sea_level" in changes))
+found = map_cases(lambda changes: ff.instability_speed_search(HEADLINE.with_changes(*changes).build(DATA),
+                                                               search_grid, xtol=sensitivity_xtol), sensitivity_cases)
+SENSITIVITY += [(HEADLINE.with_changes(*changes).describe(), U, w, "sea_level" in changes)
+                for changes, (U, w) in zip(sensitivity_cases, found)]
 print(f"sensitivity cases done; {time.perf_counter() - clock:.1f} s so far")
 base_speed = SENSITIVITY[0][1]
 out.table("sensitivity", ["case", "instability speed (m/s)", "change (m/s)", "frequency (rad/s)"],
@@ -556,11 +559,15 @@ CASES = tc.CaseSettings(gust_speeds=tuple(gust_speeds), gust_amplitude=gust_ampl
                         q_weight=q_weight, q_weight_dryden_90=q_weight_dryden_90,
                         nogust_pitch_rate=np.radians(nogust_pitch_rate_deg_s))
 cases, keys = tc.thesis_cases(model, lins, lqrs, t, CASES, scaled_speeds)
+RUN_OPTIONS = dict(control_limit=np.radians(elevon_limit_deg), actuator_time=elevon_servo_s, on_divergence="stop")
+# the round-off twins of the Dryden closed-loop runs (section below) join the same batch of independent runs
+dryden_cl = [(U, c) for (kind, U, loop), c in zip(keys, cases) if kind == "dryden" and loop == "cl"]
 clock_sim = time.perf_counter()
-runs = fsim.simulate(model, cases, t, control_limit=np.radians(elevon_limit_deg), actuator_time=elevon_servo_s,
-                     on_divergence="stop",
-                     progress=lambda k, n: print(f"  nonlinear batch: {100 * k // n:3d} % of {t_end:g} s"))
-print(f"{len(cases)} nonlinear runs of {t_end:g} s in one batch: {time.perf_counter() - clock_sim:.1f} s wall")
+runs = tc.simulate_parallel(model, cases + [tc.twin_case(model, c, twin_strain_rate) for _, c in dryden_cl], t,
+                           simulation_batches, mapper=map_cases, **RUN_OPTIONS)
+runs, twin_runs = runs[:len(cases)], runs[len(cases):]
+print(f"{len(cases)} nonlinear runs of {t_end:g} s and {len(twin_runs)} twins, in parallel: "
+      f"{time.perf_counter() - clock_sim:.1f} s wall")
 sims = dict(zip(keys, runs))
 for (kind, U, loop), r in sims.items():
     if r.diverged:
@@ -570,33 +577,6 @@ for kind, U, loop in keys:
     if loop == "cl" and kind in ("discrete", "dryden"):
         c = cases[keys.index((kind, U, loop))]
         linear_refs[(kind, U)] = ff.linear_response(model, c.lin, c.lqr, t, c.wg, c.wgd, actuator_time=elevon_servo_s)
-
-
-def plot_case(name, title, ol, cl, ref=None):
-    fig, axes = plt.subplots(5, 1, figsize=(7, 7), sharex=True)
-    keys_ = [("plunge", 1.0, "plunge (m)"), ("pitch", np.degrees(1.0), "pitch (deg)"),
-             ("tip_displacement", 1.0, "tip disp. (m)"), ("root_moment", 1.0, "root moment (N m)")]
-    for ax, (k, s_, lab) in zip(axes, keys_):
-        ax.plot(ol.t, s_ * ol.y[k], color="0.5", label="open loop")
-        ax.plot(cl.t, s_ * cl.y[k], color="C0", label="LQR")
-        if ref is not None:
-            ax.plot(ref.t, s_ * ref.y[k], color="C0", ls="--", lw=0.8, alpha=0.7, label="LQR, linear model")
-        ax.set_ylabel(lab, fontsize=8)
-    axes[4].plot(cl.t, np.degrees(cl.control[:, 0]), color="C0")
-    axes[4].set_ylabel("elevon (deg)", fontsize=8)
-    axes[4].set_xlabel("t (s)")
-    axes[4].set_xlim(0, t_end)
-    axes[0].legend(fontsize=7, loc="upper right")
-    axes[0].set_title(title + " (nonlinear model)")
-    for r, c in ((ol, "0.5"), (cl, "C0")):
-        if r.diverged:
-            axes[1].annotate("run stopped: " + r.diverged.split("(")[-1].rstrip(")"), (r.t[-1], 0),
-                             fontsize=7, color=c)
-    fig.tight_layout()
-    arrays = {f"ol_{k}": ol.y[k] for k in ol.y} | {f"cl_{k}": cl.y[k] for k in cl.y}
-    arrays |= {"t_ol": ol.t, "t_cl": cl.t, "cl_elevon": cl.control[:, 0]}
-    out.figure(fig, name, **arrays)
-    plt.show()
 
 
 TITLES = {"discrete": "1-cos gust, {:g} m/s", "dryden": "Dryden, {:g} m/s", "nogust": "no gust, {:g} m/s",
@@ -609,7 +589,9 @@ for kind, U, loop in keys:
         title = TITLES[kind].format(scaled_speeds[U], U)
     else:
         title = TITLES[kind].format(U)
-    plot_case(f"{kind}_{int(U)}", title, ol, cl, linear_refs.get((kind, U)))
+    fig, arrays = tc.plot_responses(title, ol, cl, linear_refs.get((kind, U)), t_end=t_end)
+    out.figure(fig, f"{kind}_{int(U)}", **arrays)
+    plt.show()
 responses = {(k, U): (sims[(k, U, "ol")], sims[(k, U, "cl")]) for k, U, loop in keys if loop == "cl"}
 rows = [[c.name, r.t[-1], r.diverged or "", 100 * r.saturated_fraction, r.jacobian_refreshes,
          np.degrees(np.max(np.abs(r.y["pitch"])))] for c, r in zip(cases, runs)]
@@ -653,10 +635,7 @@ out.table("integration_check", ["run", "pitch", "tip displacement", "root moment
 # the comparison tests then check their structure only. Quantities reached before the parting (the peaks) agree.
 
 # %%
-dryden_cl = [(U, c) for (kind, U, loop), c in zip(keys, cases) if kind == "dryden" and loop == "cl"]
-twin_gaps = fsim.round_off_twins(model, [c for _, c in dryden_cl], [sims[("dryden", U, "cl")] for U, _ in dryden_cl],
-                                 t, twin_strain_rate, control_limit=np.radians(elevon_limit_deg),
-                                 actuator_time=elevon_servo_s, on_divergence="stop")
+twin_gaps = [tc.twin_gap(model, sims[("dryden", U, "cl")], twin) for (U, _), twin in zip(dryden_cl, twin_runs)]
 rows, parted = [], []
 for (U, c), g in zip(dryden_cl, twin_gaps):
     rows.append([g.name, g.parting_time, g.largest_gap, g.peak_gaps["root_moment"], g.peak_gaps["tip_displacement"],
@@ -762,11 +741,11 @@ for key, (ol, cl) in responses.items():
 
 # %%
 cal_sl = ff.calibrate_flat_bending(lambda f: build(f, SEA_LEVEL), sea_level_factors, target_instability_speed,
-                                   sea_level_search_speeds, xtol=calibration_xtol)
+                                   sea_level_search_speeds, xtol=calibration_xtol, mapper=map_cases)
 STREAM_SL = ModelSettings(0.0, n_inflow=n_inflow, stiffness_damping=structural_damping_s)
-stream_sl = [(1.0, U_sl, w_sl)] + [(f, *ff.instability_speed_search(build(f, STREAM_SL), sea_level_search_speeds,
-                                                                    xtol=calibration_xtol))
-                                   for f in sea_level_streamwise_factors]
+stream_sl = [(1.0, U_sl, w_sl)] + [(f, *found) for f, found in zip(sea_level_streamwise_factors, map_cases(
+    lambda f: ff.instability_speed_search(build(f, STREAM_SL), sea_level_search_speeds, xtol=calibration_xtol),
+    sea_level_streamwise_factors))]
 fig, ax = plt.subplots(figsize=(7, 4.2))
 ax.plot(cal_sl.factors, cal_sl.speeds, "o-", label="sea level, chord normal (the scenario)")
 ax.plot([r[0] for r in stream_sl], [r[1] for r in stream_sl], "s--", label="sea level, chord streamwise (default)")
@@ -831,8 +810,10 @@ print(f"sea level scenario: trims, root locus and closed-loop studies; {time.per
 
 # %%
 cases_sl, keys_sl = tc.thesis_cases(model_sl, lins_sl, lqrs_sl, t, CASES, scaled_sl)   # same gusts as the headline
-runs_sl = fsim.simulate(model_sl, cases_sl, t, control_limit=np.radians(elevon_limit_deg),
-                        actuator_time=elevon_servo_s, on_divergence="stop")
+twins_sl = [(U, c) for (kind, U, loop), c in zip(keys_sl, cases_sl) if kind == "dryden" and loop == "cl"]
+runs_sl = tc.simulate_parallel(model_sl, cases_sl + [tc.twin_case(model_sl, c, twin_strain_rate) for _, c in twins_sl],
+                              t, simulation_batches, mapper=map_cases, **RUN_OPTIONS)     # runs and twins together
+runs_sl, twin_runs_sl = runs_sl[:len(cases_sl)], runs_sl[len(cases_sl):]
 sims_sl = dict(zip(keys_sl, runs_sl))
 responses_sl = {(k, U): (sims_sl[(k, U, "ol")], sims_sl[(k, U, "cl")]) for k, U, loop in keys_sl if loop == "cl"}
 out.table("sea_level_nonlinear_runs", ["run", "end (s)", "stopped because", "elevon command clipped (% of steps)",
@@ -860,10 +841,7 @@ out.figure(fig, "sea_level_responses", **arrays)
 plt.show()
 
 # %%
-twins_sl = [(U, c) for (kind, U, loop), c in zip(keys_sl, cases_sl) if kind == "dryden" and loop == "cl"]
-gaps_sl = fsim.round_off_twins(model_sl, [c for _, c in twins_sl], [sims_sl[("dryden", U, "cl")] for U, _ in twins_sl],
-                               t, twin_strain_rate, control_limit=np.radians(elevon_limit_deg),
-                               actuator_time=elevon_servo_s, on_divergence="stop")
+gaps_sl = [tc.twin_gap(model_sl, sims_sl[("dryden", U, "cl")], twin) for (U, _), twin in zip(twins_sl, twin_runs_sl)]
 parted_sl = [U for (U, _), g in zip(twins_sl, gaps_sl) if g.largest_gap > PORTABLE_ATOL_SCALE]
 out.table("sea_level_round_off_twins", ["run", "twins part (s)", "largest difference / peak"],
           [[g.name, g.parting_time, g.largest_gap] for g in gaps_sl],

@@ -33,6 +33,7 @@ Everything is complex-step safe, so the linearisation about trim (eq. 2.15-2.22)
 from __future__ import annotations
 
 import copy
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -730,14 +731,23 @@ class FlatBendingCalibration:
     bracketed: bool              # True when the sweep spans the target (then `factor` meets it)
 
 
+def _factor_instability(build, search_speeds, min_frequency, xtol, factor):
+    return instability_speed_search(build(factor), search_speeds, min_frequency, xtol)
+
+
 def calibrate_flat_bending(build, factors, target: float, search_speeds, min_frequency: float = 1.0,
-                           xtol: float = 0.05) -> FlatBendingCalibration:
+                           xtol: float = 0.05, mapper=None) -> FlatBendingCalibration:
     """Instability speed (instability_speed_search) for each flat-bending factor; build(factor) makes the model.
     When the target lies between two factors' speeds, the factor is interpolated linearly between them (to be
     verified by the caller); otherwise the factor whose speed is nearest to the target is returned, bracketed
-    False (no silent fit: the caller must report that the target is out of reach)."""
+    False (no silent fit: the caller must report that the target is out of reach).
+
+    The factors are independent: ``mapper(func, factors)`` (e.g. aselib.pipeline.sweep.map_cases, which runs them
+    in parallel processes) computes them, by default one after another; each is the same function of its factor.
+    """
     factors = np.asarray(factors, float)
-    out = [instability_speed_search(build(f), search_speeds, min_frequency, xtol) for f in factors]
+    func = functools.partial(_factor_instability, build, search_speeds, min_frequency, xtol)
+    out = [func(f) for f in factors] if mapper is None else list(mapper(func, [float(f) for f in factors]))
     speeds = np.array([o[0] for o in out])
     freqs = np.array([o[1] for o in out])
     ok = np.isfinite(speeds)

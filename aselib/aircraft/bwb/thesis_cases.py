@@ -7,12 +7,13 @@ aselib.aircraft.bwb.simulation.simulate; claim readings turn the responses into 
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 
 from .flight import count_periods, discrete_gust_inputs, dryden_gust_inputs, strain_lqr
-from .simulation import GustCase
+from .simulation import GustCase, TwinGap, simulate
 
 
 @dataclass(frozen=True)
@@ -125,6 +126,179 @@ def thesis_cases(model, lins: dict, lqrs: dict, t, settings: CaseSettings, scale
                 cases.append(GustCase(lins[U], K, dx0=kick, name=f"{kind} {U:.1f} m/s {loop}"))
                 keys.append((kind, label, loop))
     return cases, keys
+
+
+def _simulate_batch(model, t, options, cases):
+    return simulate(model, cases, t, **options)
+
+
+def simulate_parallel(model, cases, t, batches: int | None = None, mapper=None, **simulate_options) -> list:
+    """The cases split into independent lockstep batches (aselib.aircraft.bwb.simulation.simulate), which
+    ``mapper(func, batches)`` computes, e.g. aselib.pipeline.sweep.map_cases (parallel processes or a Dask
+    cluster); by default one after another in this process. Case i goes to batch i mod `batches`, so the split
+    depends on the cases and `batches` only, never on where or on how many workers they run; and since the members
+    of a batch do not interact (each row of the batched residual is that state's own), a case's response is the
+    one it has alone or in one batch of all the cases (the tests check this to the last bit).
+
+    A batch costs about half as much per case as a case alone (one residual call per step for all members), so a
+    few batches per worker are the efficient split.
+
+    Parameters
+    ----------
+    model : aselib.aircraft.bwb.flight.FlexibleAircraftBase
+        The nonlinear aircraft model.
+    cases : list of aselib.aircraft.bwb.simulation.GustCase
+        The cases (for instance the runs and their round-off twins, :func:`twin_case`, in one list).
+    t : array_like
+        Uniform time grid of every case, s.
+    batches : int, optional
+        Number of batches (at least 1; at most one per case); default one per case.
+    mapper : callable, optional
+        ``mapper(func, batches) -> list`` in batch order; default: in this process, in order.
+    **simulate_options
+        Passed to `simulate` (control_limit, actuator_time, on_divergence, ...).
+
+    Returns
+    -------
+    list of aselib.aircraft.bwb.simulation.NonlinearResponse
+        One per case, in the order of `cases`.
+
+    Raises
+    ------
+    ValueError
+        For no cases or fewer than one batch (and from `simulate`).
+    """
+    cases = list(cases)
+    if not cases:
+        raise ValueError("no cases to simulate")
+    n = len(cases) if batches is None else int(batches)
+    if n < 1:
+        raise ValueError(f"batches must be at least 1, got {batches}")
+    n = min(n, len(cases))
+    groups = [cases[k::n] for k in range(n)]
+    func = functools.partial(_simulate_batch, model, np.asarray(t, float), dict(simulate_options))
+    done = [func(g) for g in groups] if mapper is None else list(mapper(func, groups))
+    responses = [None] * len(cases)
+    for k, group in enumerate(done):
+        responses[k::n] = group
+    return responses
+
+
+def twin_case(model, case: GustCase, strain_rate: float = 1e-12) -> GustCase:
+    """The round-off twin of a case: the same case with every initial strain rate moved by `strain_rate`
+    (1/(m s), far below anything physical), named "<name> twin" (as simulation.round_off_twins makes it).
+
+    Parameters
+    ----------
+    model : aselib.aircraft.bwb.flight.FlexibleAircraftBase
+        The model (its state layout).
+    case : aselib.aircraft.bwb.simulation.GustCase
+        The case.
+    strain_rate : float, optional
+        The nudge, 1/(m s); positive and finite. Default 1e-12.
+
+    Returns
+    -------
+    aselib.aircraft.bwb.simulation.GustCase
+        The twin (the same linear model, gain and gusts).
+
+    Raises
+    ------
+    ValueError
+        For a strain rate not positive and finite.
+    """
+    if not (np.isfinite(strain_rate) and strain_rate > 0):
+        raise ValueError(f"strain_rate must be positive, got {strain_rate}")
+    nudge = np.zeros(model.nx)
+    nudge[model.index["qd"]] = strain_rate
+    return GustCase(case.lin, case.lqr, case.wg, case.wgd, dx0=(0.0 if case.dx0 is None else case.dx0) + nudge,
+                    name=f"{case.name} twin")
+
+
+def twin_gap(model, run, twin) -> TwinGap:
+    """How far a run and the run of its round-off twin (:func:`twin_case`) differ: the measure of
+    simulation.round_off_twins, for twins simulated with the runs (e.g. in one :func:`simulate_parallel`).
+
+    Parameters
+    ----------
+    model : aselib.aircraft.bwb.flight.FlexibleAircraftBase
+        The model of the runs (its number of control surfaces).
+    run, twin : aselib.aircraft.bwb.simulation.NonlinearResponse
+        The run and its twin's run, with the same options.
+
+    Returns
+    -------
+    aselib.aircraft.bwb.simulation.TwinGap
+        Parting time (root moments 1 % of the run's peak apart), largest gap over pitch, root moment and the first
+        surface relative to the run's peak, the peaks' relative differences, the clipped shares; over the shorter
+        of run and twin.
+    """
+    n = min(len(run.t), len(twin.t))
+
+    def rel(a, b):
+        return np.abs(a[:n] - b[:n]) / np.max(np.abs(a[:n]))
+
+    moment = rel(run.y["root_moment"], twin.y["root_moment"])
+    largest = max(float(np.max(rel(run.y["pitch"], twin.y["pitch"]))), float(np.max(moment)),
+                  float(np.max(rel(run.control[:, 0], twin.control[:, 0]))) if model.nc else 0.0)
+    over = np.nonzero(moment > 0.01)[0]
+    peaks = {k: abs(float(np.max(np.abs(twin.y[k]))) / float(np.max(np.abs(run.y[k]))) - 1)
+             for k in ("root_moment", "tip_displacement")}
+    return TwinGap(run.name, float(run.t[over[0]]) if len(over) else None, largest, peaks,
+                   (run.saturated_fraction, twin.saturated_fraction), twin)
+
+
+RESPONSE_PANELS = (("plunge", 1.0, "plunge (m)"), ("pitch", float(np.degrees(1.0)), "pitch (deg)"),
+                   ("tip_displacement", 1.0, "tip disp. (m)"), ("root_moment", 1.0, "root moment (N m)"))
+
+
+def plot_responses(title: str, ol, cl, ref=None, t_end: float | None = None):
+    """Draw one case of the thesis (its figures of ch. 3): plunge, pitch, tip displacement and root moment, open
+    loop (grey) against the LQR (blue), the linear model's closed loop dashed, and the elevon; a stopped run is
+    annotated.
+
+    Parameters
+    ----------
+    title : str
+        The case, e.g. "1-cos gust, 90 m/s" (" (nonlinear model)" is appended).
+    ol, cl : aselib.aircraft.bwb.simulation.NonlinearResponse
+        Open- and closed-loop runs.
+    ref : aselib.aircraft.bwb.flight.LinearResponse, optional
+        The linear model's closed loop.
+    t_end : float, optional
+        Right end of the time axis, s; default the closed-loop run's last time.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        Five stacked panels.
+    arrays : dict of str to numpy.ndarray
+        What the figure draws ("ol_<output>", "cl_<output>", "t_ol", "t_cl", "cl_elevon" in rad), for
+        aselib.pipeline.outputs.NotebookOutputs.figure.
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(5, 1, figsize=(7, 7), sharex=True)
+    for ax, (k, scale, label) in zip(axes, RESPONSE_PANELS):
+        ax.plot(ol.t, scale * ol.y[k], color="0.5", label="open loop")
+        ax.plot(cl.t, scale * cl.y[k], color="C0", label="LQR")
+        if ref is not None:
+            ax.plot(ref.t, scale * ref.y[k], color="C0", ls="--", lw=0.8, alpha=0.7, label="LQR, linear model")
+        ax.set_ylabel(label, fontsize=8)
+    axes[4].plot(cl.t, np.degrees(cl.control[:, 0]), color="C0")
+    axes[4].set_ylabel("elevon (deg)", fontsize=8)
+    axes[4].set_xlabel("t (s)")
+    axes[4].set_xlim(0, cl.t[-1] if t_end is None else t_end)
+    axes[0].legend(fontsize=7, loc="upper right")
+    axes[0].set_title(title + " (nonlinear model)")
+    for r, c in ((ol, "0.5"), (cl, "C0")):
+        if r.diverged:
+            axes[1].annotate("run stopped: " + r.diverged.split("(")[-1].rstrip(")"), (r.t[-1], 0),
+                             fontsize=7, color=c)
+    fig.tight_layout()
+    arrays = {f"ol_{k}": ol.y[k] for k in ol.y} | {f"cl_{k}": cl.y[k] for k in cl.y}
+    arrays |= {"t_ol": ol.t, "t_cl": cl.t, "cl_elevon": cl.control[:, 0]}
+    return fig, arrays
 
 
 def peak(run, output: str) -> float:

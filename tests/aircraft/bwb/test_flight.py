@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from aselib.datafile import DATA_DIR
-from aselib.aircraft.bwb.flight import (ModelFileError, SymmetricFlexibleAircraft, TrimError, closed_loop_matrix,
-                                    count_periods, strain_lqr)
+from aselib.aircraft.bwb.flight import (ModelFileError, SymmetricFlexibleAircraft, TrimError, calibrate_flat_bending,
+                                    closed_loop_matrix, count_periods, strain_lqr)
 
 MODEL = DATA_DIR / "09_bwb_lqr_model.yaml"
 
@@ -177,3 +177,21 @@ def test_free_flight_without_air_or_gravity_conserves_energy_and_inertial_moment
     assert abs(E1 / E0 - 1) < 1e-8
     np.testing.assert_allclose(p1, p0, rtol=0, atol=1e-8 * np.abs(p0).max())
     assert abs(sol.y[ix["theta"], -1]) > 0.05            # it did rotate (a non-trivial check)
+
+
+def test_calibration_takes_its_speeds_from_the_mapper_and_interpolates_the_target():
+    """The factors go to the mapper in order (as floats, with one function for all); a target between two
+    factors' speeds is met by linear interpolation, one out of reach gives the nearest factor, not bracketed."""
+    seen = []
+
+    def mapper(func, factors):
+        seen.append((func, list(factors)))
+        return [(140.0 - 10.0 * f, 30.0 + f) for f in factors]      # speeds 130, 120, 110 m/s
+
+    cal = calibrate_flat_bending(None, [1, 2, 3], 112.0, [100.0, 150.0], mapper=mapper)
+    assert seen[0][1] == [1.0, 2.0, 3.0] and all(type(f) is float for f in seen[0][1])
+    assert cal.bracketed and cal.factor == pytest.approx(2.8)
+    np.testing.assert_array_equal(cal.speeds, [130.0, 120.0, 110.0])
+    np.testing.assert_array_equal(cal.frequencies, [31.0, 32.0, 33.0])
+    far = calibrate_flat_bending(None, [1, 2, 3], 90.0, [100.0, 150.0], mapper=mapper)
+    assert not far.bracketed and far.factor == 3.0

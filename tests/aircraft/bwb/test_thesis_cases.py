@@ -86,3 +86,88 @@ def test_claim_evidence_reads_growth_rates_periods_and_checks():
     # closed loop stable at every speed examined (up to 125 m/s), open-loop instability at 115 m/s: delayed
     assert ev["delays_instability"].values == {"closed": 125.0, "open": 115.0}
     assert ev["rigid_states_no_benefit"].values is None and ev["rigid_states_no_benefit"].observed is None
+
+
+# --- the thesis's runs in parallel batches, their round-off twins, and the figure of one case -------------------
+from aselib.aircraft.bwb import flight as ff  # noqa: E402
+from aselib.aircraft.bwb.simulation import GustCase, round_off_twins, simulate  # noqa: E402
+from aselib.aircraft.bwb.thesis_cases import plot_responses, simulate_parallel, twin_case, twin_gap  # noqa: E402
+from aselib.datafile import DATA_DIR  # noqa: E402
+from aselib.pipeline.sweep import map_cases  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def small_runs():
+    """A model, three different short cases (open loop in a gust, LQR in a gust, LQR after a pitch-rate kick)."""
+    model = ff.SymmetricFlexibleAircraft.from_yaml(DATA_DIR / "09_bwb_lqr_model.yaml", 6096.0, n_inflow=3,
+                                                   stiffness_damping=1e-4)
+    lin = model.linearize(model.trim(110.0))
+    lqr = ff.strain_lqr(lin, 0.01, 0.1, np.radians(10.0))
+    t = np.arange(0.0, 0.15 + 1e-9, 0.005)
+    wg, wgd = ff.discrete_gust_inputs(model, lin.trim, t, 3.6, 25.0, 0.0)
+    kick = np.zeros(model.nx)
+    kick[model.index["beta"].start + 2] = np.radians(1.0)
+    cases = [GustCase(lin, None, wg, wgd, name="gust ol"), GustCase(lin, lqr, wg, wgd, name="gust cl"),
+             GustCase(lin, lqr, dx0=kick, name="kick cl")]
+    return model, cases, t
+
+
+def test_parallel_batches_give_each_case_its_own_response_wherever_they_run(small_runs):
+    """Split into two batches and run in two worker processes, every case has, to the last bit, the response it
+    has alone in this process; the order of the cases is kept."""
+    model, cases, t = small_runs
+    alone = [simulate(model, [c], t)[0] for c in cases]
+    for batches, mapper in ((2, lambda f, xs: map_cases(f, xs, workers=2)), (None, None), (1, None)):
+        got = simulate_parallel(model, cases, t, batches, mapper=mapper)
+        assert [r.name for r in got] == [c.name for c in cases]
+        for r, a in zip(got, alone):
+            assert np.array_equal(r.x, a.x) and np.array_equal(r.control, a.control)
+    assert np.max(np.abs(alone[0].x - alone[1].x)) > 1e-6          # the cases really differ
+    with pytest.raises(ValueError, match="batches"):
+        simulate_parallel(model, cases, t, 0)
+    with pytest.raises(ValueError, match="no cases"):
+        simulate_parallel(model, [], t)
+
+
+def test_twins_run_with_the_batch_measure_what_round_off_twins_measures(small_runs):
+    """The twin of twin_case, simulated with the runs and measured by twin_gap, is simulation.round_off_twins's
+    (which simulates the twins itself): the same twin and every field of the gap identical; a 1e-3 nudge shows."""
+    model, cases, t = small_runs
+    cl = cases[1:]
+    for nudge in (1e-12, 1e-3):
+        runs = simulate_parallel(model, cl + [twin_case(model, c, nudge) for c in cl], t, 2)
+        mine = [twin_gap(model, r, tw) for r, tw in zip(runs[:len(cl)], runs[len(cl):])]
+        ref = round_off_twins(model, cl, runs[:len(cl)], t, nudge)
+        for a, b in zip(mine, ref):
+            assert (a.name, a.parting_time, a.largest_gap, a.peak_gaps, a.saturated) == \
+                   (b.name, b.parting_time, b.largest_gap, b.peak_gaps, b.saturated)
+            assert a.twin.name == b.twin.name == a.name + " twin" and np.array_equal(a.twin.x, b.twin.x)
+        if nudge == 1e-12:
+            tiny = max(g.largest_gap for g in mine)
+    assert max(g.largest_gap for g in mine) > 1e3 * tiny
+    with pytest.raises(ValueError, match="strain_rate"):
+        twin_case(model, cases[0], 0.0)
+
+
+def test_plot_responses_draws_the_runs_it_is_given_and_marks_a_stopped_run():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ol, cl = Run(sine(3, 2.0), 300.0, diverged="x: diverged at t = 9 s (pitch beyond 120 deg)"), \
+        Run(sine(5), 100.0, elevon_deg=4.0)
+    fig, arrays = plot_responses("1-cos gust, 90 m/s", ol, cl, ref=Run(sine(5), 90.0), t_end=10.0)
+    axes = fig.axes
+    assert len(axes) == 5 and axes[0].get_title() == "1-cos gust, 90 m/s (nonlinear model)"
+    for ax, (key, scale) in zip(axes, (("plunge", 1.0), ("pitch", np.degrees(1.0)), ("tip_displacement", 1.0),
+                                       ("root_moment", 1.0))):
+        drawn = [line.get_ydata() for line in ax.get_lines()]
+        assert len(drawn) == 3                                        # open loop, LQR, linear model
+        np.testing.assert_array_equal(drawn[0], scale * ol.y[key])
+        np.testing.assert_array_equal(drawn[1], scale * cl.y[key])
+        np.testing.assert_array_equal(arrays[f"ol_{key}"], ol.y[key])
+    np.testing.assert_allclose(axes[4].get_lines()[0].get_ydata(), np.degrees(cl.control[:, 0]))
+    np.testing.assert_array_equal(arrays["cl_elevon"], cl.control[:, 0])
+    assert [a.get_text() for a in axes[1].texts] == ["run stopped: pitch beyond 120 deg"]
+    plt.close(fig)
