@@ -466,21 +466,13 @@ for ax in (ax1, ax2):
 ax1.set_ylabel("imag (rad/s)")
 fig.suptitle("100 m/s (triangle) to 125 m/s (square)")
 fig.tight_layout()
-def sorted_roots(r):
-    """Eigenvalues in a machine-independent order (LAPACK's order can differ between machines)."""
-    r = np.asarray(r)
-    return r[np.lexsort((np.round(r.real, 6), np.round(r.imag, 6)))]
-
-
-allr = np.concatenate([sorted_roots(r) for r in rl.roots])
+allr = np.concatenate([bwa.sorted_roots(r) for r in rl.roots])
 spd = np.concatenate([np.full(len(r), U) for U, r in zip(rl.speeds, rl.roots)])
 out.figure(fig, "root_locus", speed=spd, real=allr.real, imag=allr.imag)
 plt.show()
-slow_rows = []
-for U, r in zip(rl.speeds, rl.roots):
-    rr = r[(np.abs(r) > 1e-8) & (np.abs(r) < 1.0)]
-    osc = r[(np.abs(r.imag) > 1.0) & (np.abs(r.imag) < 60)]
-    slow_rows.append([U, rr.real.max(), np.abs(rr.imag).max(), osc.real.max(), abs(osc[np.argmax(osc.real)].imag)])
+locus = [bwa.locus_point(U, r, max_frequency=60.0) for U, r in zip(rl.speeds, rl.roots)]
+slow_rows = [[p.speed, p.slow_max_real, p.slow_max_imag, p.oscillatory_max_real, p.oscillatory_frequency]
+             for p in locus]
 out.table("root_locus_summary", ["speed (m/s)", "max Re slow roots (1/s)", "phugoid |Im| (rad/s)",
                                  "max Re |Im|>1 (1/s)", "its |Im| (rad/s)"], slow_rows,
           caption="Slow (phugoid) roots and the least damped oscillatory root below 60 rad/s")
@@ -529,7 +521,7 @@ ax.axvline(0, color="k", lw=0.8)
 ax.set_xlabel("real (1/s)")
 ax.set_ylabel("imag (rad/s)")
 ax.legend()
-allc = np.concatenate([sorted_roots(np.linalg.eigvals(ff.closed_loop_matrix(lins[U], lqrs[U]))) for U in lqr_speeds])
+allc = np.concatenate([bwa.sorted_roots(np.linalg.eigvals(ff.closed_loop_matrix(lins[U], lqrs[U]))) for U in lqr_speeds])
 out.figure(fig, "closed_loop_eigenvalues", real=allc.real, imag=allc.imag)
 plt.show()
 
@@ -792,9 +784,8 @@ lqrs_sl = {U: ff.strain_lqr(lin, bryson_max_strain, bryson_max_strain_rate, max_
 rl_sl = ff.root_locus(model_sl, sea_level_root_locus_speeds, trim_start=trims_sl[110.0])
 out.table("sea_level_root_locus_summary", ["speed (m/s)", "max Re slow roots (1/s)", "max Re |Im|>1 (1/s)",
                                            "its |Im| (rad/s)"],
-          [[U, float(np.max(r.real[(np.abs(r) > 1e-8) & (np.abs(r) < 1.0)])),
-            float(np.max(r.real[np.abs(r.imag) > 1.0])), float(abs(r[np.abs(r.imag) > 1.0][np.argmax(
-                r.real[np.abs(r.imag) > 1.0])].imag))] for U, r in zip(rl_sl.speeds, rl_sl.roots)],
+          [[p.speed, p.slow_max_real, p.oscillatory_max_real, p.oscillatory_frequency]
+           for p in (bwa.locus_point(U, r) for U, r in zip(rl_sl.speeds, rl_sl.roots))],
           caption=f"Scenario sea_level (factor {factor_sl:g}): slow roots and the least damped oscillatory root")
 studies_sl, start = {}, None
 for U in lqr_speeds:

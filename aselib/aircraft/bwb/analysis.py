@@ -108,6 +108,86 @@ def slow_roots(roots, max_imag: float = 3.0, max_modulus: float = 20.0, neutral:
     return sel[np.argsort(np.abs(sel))], int(np.sum(is_neutral))
 
 
+def sorted_roots(roots) -> np.ndarray:
+    """Eigenvalues in an order that does not depend on the order LAPACK returns them in (which can differ between
+    machines): by imaginary then real part, each rounded to 1e-6 for the sort only.
+
+    Parameters
+    ----------
+    roots : array_like
+        Eigenvalues, 1/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        The same values, sorted.
+    """
+    r = np.asarray(roots)
+    return r[np.lexsort((np.round(r.real, 6), np.round(r.imag, 6)))]
+
+
+@dataclass
+class LocusPoint:
+    """One speed of a root locus, summarised (notebook 09's root-locus tables; thesis sec. 2.1.6, figs. 2.6-2.7).
+
+    Attributes
+    ----------
+    speed : float
+        Flight speed, m/s.
+    slow_max_real : float
+        Largest real part of the slow (phugoid) roots, 1/s.
+    slow_max_imag : float
+        Largest |Im| of the slow roots (the phugoid's frequency when they are a pair), rad/s.
+    oscillatory_max_real : float
+        Largest real part of the oscillatory roots (the least damped one), 1/s.
+    oscillatory_frequency : float
+        |Im| of that root, rad/s.
+    """
+
+    speed: float
+    slow_max_real: float
+    slow_max_imag: float
+    oscillatory_max_real: float
+    oscillatory_frequency: float
+
+
+def locus_point(speed: float, roots, slow_modulus: float = 1.0, neutral: float = 1e-8, min_frequency: float = 1.0,
+                max_frequency: float = np.inf) -> LocusPoint:
+    """The slow roots (neutral < |root| < slow_modulus) and the least damped oscillatory root (min_frequency < |Im|
+    < max_frequency) of one speed's eigenvalues.
+
+    Parameters
+    ----------
+    speed : float
+        Flight speed, m/s (recorded).
+    roots : array_like
+        Eigenvalues of the linear model at that speed, 1/s.
+    slow_modulus : float, optional
+        |root| below which a root is slow, 1/s. Default 1.
+    neutral : float, optional
+        |root| below which a root is neutral (the altitude integrator) and left out, 1/s. Default 1e-8.
+    min_frequency, max_frequency : float, optional
+        Band of |Im| of the oscillatory roots, rad/s. Default 1 and no upper bound.
+
+    Returns
+    -------
+    LocusPoint
+
+    Raises
+    ------
+    ValueError
+        When there is no slow or no oscillatory root in the bands.
+    """
+    r = np.asarray(roots).ravel()
+    slow = r[(np.abs(r) > neutral) & (np.abs(r) < slow_modulus)]
+    osc = r[(np.abs(r.imag) > min_frequency) & (np.abs(r.imag) < max_frequency)]
+    if len(slow) == 0 or len(osc) == 0:
+        raise ValueError(f"{speed:g} m/s: no {'slow' if len(slow) == 0 else 'oscillatory'} root in the band")
+    worst = int(np.argmax(osc.real))
+    return LocusPoint(float(speed), float(np.max(slow.real)), float(np.max(np.abs(slow.imag))),
+                      float(osc.real[worst]), float(abs(osc[worst].imag)))
+
+
 # ---------------------------------------------------------------------------------------------------------------
 # The strain-weighted LQR, its strain-only variants and an output feedback on strains and strain rates
 # ---------------------------------------------------------------------------------------------------------------

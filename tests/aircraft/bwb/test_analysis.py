@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from aselib.aircraft.bwb.analysis import closed_loop_study, match_eigenvalues, slow_roots
+from aselib.aircraft.bwb.analysis import closed_loop_study, locus_point, match_eigenvalues, slow_roots, sorted_roots
 from aselib.aircraft.bwb.flight import load_model_data
 from aselib.aircraft.bwb.variants import ModelSettings
 from aselib.pipeline.outputs import DATA_DIR
@@ -52,3 +52,27 @@ def test_output_feedback_on_strains_is_stable_and_costs_at_least_the_state_feedb
     assert st.output_feedback_cost_ratio >= 1.0 - 1e-9
     assert np.all(st.output_feedback_gain[:, 2 * nf:] == 0)          # strains and strain rates only
     assert st.lqg is not None and st.lqg < 0
+
+
+def test_sorted_roots_do_not_depend_on_the_order_given():
+    rng = np.random.default_rng(3)
+    r = np.concatenate([[-0.1 + 2j, -0.1 - 2j, -3.0, 0.0, -0.01 + 0.1j, -0.01 - 0.1j], rng.normal(size=6) * (1 + 1j)])
+    ref = sorted_roots(r)
+    for _ in range(5):
+        np.testing.assert_array_equal(sorted_roots(rng.permutation(r)), ref)
+    assert sorted(ref.tolist(), key=lambda z: (z.real, z.imag)) == sorted(r.tolist(), key=lambda z: (z.real, z.imag))
+    assert np.all(np.diff(np.round(ref.imag, 6)) >= 0)                    # by imaginary part first
+
+
+def test_locus_point_reads_the_phugoid_and_the_least_damped_oscillatory_root():
+    phugoid = [-0.004 + 0.1j, -0.004 - 0.1j]
+    roots = np.array(phugoid + [0.0, -0.5 + 20j, -0.5 - 20j, -0.1 + 49j, -0.1 - 49j, 0.3 + 80j, 0.3 - 80j, -2.0])
+    p = locus_point(110.0, roots, max_frequency=60.0)
+    assert (p.speed, p.slow_max_real, p.slow_max_imag) == (110.0, -0.004, 0.1)      # the zero root left out
+    assert (p.oscillatory_max_real, p.oscillatory_frequency) == (-0.1, 49.0)        # 80 rad/s is above the band
+    q = locus_point(110.0, roots)
+    assert (q.oscillatory_max_real, q.oscillatory_frequency) == (0.3, 80.0)
+    split = locus_point(110.0, np.array([0.02, -0.03, -0.1 + 49j, -0.1 - 49j]))     # phugoid split into two reals
+    assert (split.slow_max_real, split.slow_max_imag) == (0.02, 0.0)
+    with pytest.raises(ValueError, match="no oscillatory root"):
+        locus_point(110.0, np.array(phugoid))
