@@ -37,8 +37,9 @@
 #   meaningless.
 # * **Time responses come from the nonlinear model** (`aselib.aircraft.bwb.simulation`): the ROS2 Rosenbrock W-method
 #   on a fixed 2.5 ms grid with the closed-loop linearisation as its matrix, recomputed after large motion (the
-#   stiff high bending and torsion modes are damped out, not resolved), each case on its own (the independent runs
-#   and sweeps go to parallel processes through `aselib.pipeline.sweep.map_cases`), the LQR in the loop
+#   stiff high bending and torsion modes are damped out, not resolved), the independent runs split into a few
+#   lockstep batches that run in parallel processes, as the sweeps do (`aselib.pipeline.sweep.map_cases`; a case's
+#   response does not depend on the split or on where it runs), the LQR in the loop
 #   with the elevon command clipped at ±30 deg about trim and a 20 ms first-order elevon servo (assumptions: the
 #   thesis prints no limit and models no actuator; without a servo the LQR loop has a 3e5 rad/s pole and a clipped
 #   elevon turns it into a bang-bang loop that fixed-step integration does not follow; with it the closed-loop
