@@ -1,6 +1,6 @@
 """Benchmark (not a test): notebook 09's nonlinear runs split into parallel lockstep batches, against one batch.
 
-Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_bwb_batches.py [--quick] [--workers N]
+Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_bwb_batches.py [--quick] [--workers N] [--batches N]
 
 The notebook's headline cases at factor 3, 6096 m (1-cos and Dryden gusts at 90, 110, 120 m/s and the no-gust
 runs at 120 and 125 m/s, open and closed loop: 16 runs, plus the 3 round-off twins of the Dryden closed loops; the
@@ -13,7 +13,8 @@ are simulated
     notebook's way now: aselib.aircraft.bwb.thesis_cases.simulate_parallel),
 and the responses are checked identical to the last bit. The last line is the headline ratio. It means something
 only on an otherwise idle machine: where other jobs keep the cores busy, more processes gain nothing (measured
-on the shared 2-core machine: 0.26x at a load average of 4).
+on the shared 2-core machine, 2 s runs: 1.15x with 4 batches at a load average of 1.8, 0.89x with 2 batches at
+2.1; quick runs 0.26-0.28x at 4-5, where the start of the worker processes, 3-5 s, dominates).
 """
 from __future__ import annotations
 
@@ -36,6 +37,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="0.5 s runs instead of 2 s")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--batches", type=int, default=4, help="the split (notebook parameter simulation_batches)")
     args = parser.parse_args()
     duration = 0.5 if args.quick else 2.0
     data = ff.load_model_data(DATA_DIR / "09_bwb_lqr_model.yaml")
@@ -59,20 +61,21 @@ def main() -> None:
     alone = tc.simulate_parallel(model, cases, t, **options)
     t_alone = time.perf_counter() - c0
     c0 = time.perf_counter()
-    split = tc.simulate_parallel(model, cases, t, 4, **options)
+    split = tc.simulate_parallel(model, cases, t, args.batches, **options)
     t_split = time.perf_counter() - c0
     c0 = time.perf_counter()
-    par = tc.simulate_parallel(model, cases, t, 4, mapper=lambda f, xs: map_cases(f, xs, workers=args.workers),
-                               **options)
+    par = tc.simulate_parallel(model, cases, t, args.batches, **options,
+                               mapper=lambda f, xs: map_cases(f, xs, workers=args.workers))
     t_par = time.perf_counter() - c0
     same = all(np.array_equal(a.x, b.x) and np.array_equal(a.x, c.x) and np.array_equal(a.x, d.x)
                for a, b, c, d in zip(one, alone, split, par))
     if not same:
         raise SystemExit("the split changed a response: batch members interact")
     print(f"{len(cases)} cases of {duration:g} s at 2.5 ms: one batch {t_one:.1f} s, one case at a time "
-          f"{t_alone:.1f} s, 4 batches in this process {t_split:.1f} s, 4 batches on {args.workers} processes "
+          f"{t_alone:.1f} s, {args.batches} batches in this process {t_split:.1f} s, {args.batches} batches on "
+          f"{args.workers} processes "
           f"{t_par:.1f} s (responses identical; load average {os.getloadavg()[0]:.1f})")
-    print(f"BWB thesis runs: {t_one / t_par:.2f}x faster in 4 parallel batches than in one batch")
+    print(f"BWB thesis runs: {t_one / t_par:.2f}x faster in {args.batches} parallel batches than in one batch")
 
 
 if __name__ == "__main__":
