@@ -1037,10 +1037,13 @@ print(f"total {time.perf_counter() - clock:.1f} s")
 #   0.8 % below AeroBeams.jl and 4.5 % below UM/NAST (137.7 m/s). Read normal to the reference line (AeroBeams.jl's
 #   later reading), 119.1 m/s, 0.8 % above that version's 118.1 m/s. So our model agrees with AeroBeams.jl to about
 #   1 % under either reading (table `peers_sea_level`): the 10-14 % gap of the earlier notebook to UM/NAST was the
-#   chord reading, not the aerodynamics. What remains against UM/NAST (4.5 %) is not explained here: AeroBeams'
-#   Prandtl-Glauert lift slope would move ours the wrong way (126.5 m/s with x1.09 at sea level, sensitivity
-#   table), and UM/NAST's own section definition is not public; the apparent-mass scaling and the reduced-time scale
-#   of the swept strip (aselib.aero.strip docstring) are the modelling choices that differ between the codes.
+#   chord reading, not the aerodynamics. The 4.5 % that remains against UM/NAST is the swept section's formulation
+#   (section "The remaining gap to UM/NAST"): with AeroBeams.jl's (strips pitching about the flow-normal axis, streamwise
+#   coefficients) ours is 136.0 m/s and its trim matches UM/NAST's trim table (0.03 deg, 0.2 deg), and with UM/NAST's
+#   structural damping read off its own eigenvalue table, it crosses within UM/NAST's 135-140 m/s grid interval.
+#   The headline keeps the beam-normal strips of the thesis (its w frame): adopting the peers' section moves every
+#   calibration of this notebook, and is shown as the case `bwb.validation.sea_level_instability_speed.flow_normal`.
+#   Not explained: AeroBeams.jl's own 132.5 m/s, 2.6 % below ours with its own section formulation.
 # * **No 112 m/s instability at 6096 m.** With the streamwise reading the baseline's instability at 6096 m is at
 #   176.6 m/s, and the flat-bending factor moves it only within the calibration figure's range (a stiffer wing makes
 #   the 25-31 rad/s coupled first-bending/short-period mode critical instead); the calibration fails again

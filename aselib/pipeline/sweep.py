@@ -58,6 +58,12 @@ def local_workers() -> int:
     return max(1, os.cpu_count() or 1)
 
 
+def _brief(case, limit: int = 200) -> str:
+    """A case as an error message names it: its repr, cut to `limit` characters (a case may hold whole arrays)."""
+    text = repr(case)
+    return text if len(text) <= limit else text[:limit - 5] + " ...)"
+
+
 def _worker_start(record_root: str | None) -> None:
     # One BLAS/OpenMP thread per worker process (set before the case function imports numpy).
     for name in THREAD_VARIABLES:
@@ -181,7 +187,7 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
                 outcomes.append(future.result())
             except Exception as exc:
                 client.cancel(futures)
-                raise SweepError(f"case {index} ({cases[index]!r}) failed on the Dask cluster: "
+                raise SweepError(f"case {index} ({_brief(cases[index])}) failed on the Dask cluster: "
                                  f"{type(exc).__name__}: {exc}") from exc
     else:
         workers = local_workers() if workers is None else int(workers)
@@ -193,7 +199,7 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
                 try:
                     results.append(func(case))
                 except Exception as exc:
-                    raise SweepError(f"case {index} ({case!r}) failed: {type(exc).__name__}: {exc}") from exc
+                    raise SweepError(f"case {index} ({_brief(case)}) failed: {type(exc).__name__}: {exc}") from exc
             return results
         import concurrent.futures as cf
         import multiprocessing
@@ -210,7 +216,7 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
                 except Exception as exc:
                     for other in futures:
                         other.cancel()
-                    raise SweepError(f"case {index} ({cases[index]!r}) failed: {type(exc).__name__}: {exc}") \
+                    raise SweepError(f"case {index} ({_brief(cases[index])}) failed: {type(exc).__name__}: {exc}") \
                         from exc
     results = []
     for data, reads, raised in outcomes:

@@ -146,3 +146,14 @@ def test_sweep_workers_exit_when_their_parent_is_killed(tmp_path):
     for p in survivors:
         os.kill(p, 9)
     assert not survivors, f"sweep workers {survivors} outlived their parent"
+
+
+def _fails(case):
+    raise ValueError("bad case")
+
+
+def test_a_failing_case_with_a_large_repr_is_named_briefly():
+    big = list(range(100000))          # a case holding a long list (e.g. a gust history)
+    with pytest.raises(SweepError, match=r"case 0 \(\[0, 1, 2") as caught:
+        map_cases(_fails, [big], workers=1)
+    assert len(str(caught.value)) < 400
