@@ -24,16 +24,20 @@ The package is layered; every import points down this list (``tests/test_archite
 ``aselib.aircraft``
     One package per case study, each on the general packages above and never on another aircraft package:
     ``hale`` (the flexible HALE aircraft: data, structure, loads, unified linear model, the nonlinear model flown in
-    time, gust alleviation, mixed-norm design, MDO, flown optima), ``bwb`` (the strain-based blended wing body: symmetric flight, the whole aircraft in six
-    degrees of freedom, nonlinear simulation, named model changes, closed-loop analyses, the thesis's cases and
-    claim readings), ``transport`` (B747 linear model, CRJ200-type geometry, derivatives,
-    6-DOF model, autopilot, JSBSim cross-checks), ``section`` (the typical wing section: flutter, LCO).
+    time, gust alleviation with its ledger rows and figures, mixed-norm design with its speed-range checks and
+    figures, MDO, flown optima and the controller synthesised in the loop), ``bwb`` (the strain-based blended wing
+    body: symmetric flight, the whole aircraft in six degrees of freedom, the residual compiled whole, nonlinear
+    simulation, named model changes, closed-loop analyses, the thesis's cases and claim readings, the peers'
+    section formulation), ``transport`` (B747 linear model, CRJ200-type geometry, derivatives, 6-DOF model,
+    autopilot and its block diagram, JSBSim cross-checks), ``section`` (the typical wing section: flutter, LCO, its
+    closed-loop metrics and figures).
 ``aselib.pipeline``
     The project machinery, no physics: ``reproduce`` (the runner), ``execute`` (one notebook in a fresh kernel),
     ``freshness`` (which inputs made which outputs), ``sweep`` (map a function over cases, locally or on Dask),
     ``discovery`` (notebooks and their parameters cells), ``outputs`` (figures, tables, results, claims),
     ``provenance`` (the sources' numbers and claims, the status rules), ``report`` (REPRODUCTION.md), ``compare``
-    (regenerated against committed outputs), ``book`` (the readers' edition), ``style`` (the matplotlib style).
+    (regenerated against committed outputs), ``status_rules`` (the status words several notebooks decide alike),
+    ``book`` (the readers' edition), ``style`` (the matplotlib style).
 
 Import modules from their subpackage, e.g. ``from aselib.dynamics import gusts``; each module cites the slide or
 thesis equation it implements.
