@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import count_periods, discrete_gust_inputs, dryden_gust_inputs, strain_lqr
-from .simulation import GustCase, TwinGap, simulate
+from .simulation import GustCase, TwinGap, simulate, twin_case, twin_gap  # noqa: F401 (the twins, re-exported)
 
 
 @dataclass(frozen=True)
@@ -182,70 +182,6 @@ def simulate_parallel(model, cases, t, batches: int | None = None, mapper=None, 
     for k, group in enumerate(done):
         responses[k::n] = group
     return responses
-
-
-def twin_case(model, case: GustCase, strain_rate: float = 1e-12) -> GustCase:
-    """The round-off twin of a case: the same case with every initial strain rate moved by `strain_rate`
-    (1/(m s), far below anything physical), named "<name> twin" (as simulation.round_off_twins makes it).
-
-    Parameters
-    ----------
-    model : aselib.aircraft.bwb.flight.FlexibleAircraftBase
-        The model (its state layout).
-    case : aselib.aircraft.bwb.simulation.GustCase
-        The case.
-    strain_rate : float, optional
-        The nudge, 1/(m s); positive and finite. Default 1e-12.
-
-    Returns
-    -------
-    aselib.aircraft.bwb.simulation.GustCase
-        The twin (the same linear model, gain and gusts).
-
-    Raises
-    ------
-    ValueError
-        For a strain rate not positive and finite.
-    """
-    if not (np.isfinite(strain_rate) and strain_rate > 0):
-        raise ValueError(f"strain_rate must be positive, got {strain_rate}")
-    nudge = np.zeros(model.nx)
-    nudge[model.index["qd"]] = strain_rate
-    return GustCase(case.lin, case.lqr, case.wg, case.wgd, dx0=(0.0 if case.dx0 is None else case.dx0) + nudge,
-                    name=f"{case.name} twin")
-
-
-def twin_gap(model, run, twin) -> TwinGap:
-    """How far a run and the run of its round-off twin (:func:`twin_case`) differ: the measure of
-    simulation.round_off_twins, for twins simulated with the runs (e.g. in one :func:`simulate_parallel`).
-
-    Parameters
-    ----------
-    model : aselib.aircraft.bwb.flight.FlexibleAircraftBase
-        The model of the runs (its number of control surfaces).
-    run, twin : aselib.aircraft.bwb.simulation.NonlinearResponse
-        The run and its twin's run, with the same options.
-
-    Returns
-    -------
-    aselib.aircraft.bwb.simulation.TwinGap
-        Parting time (root moments 1 % of the run's peak apart), largest gap over pitch, root moment and the first
-        surface relative to the run's peak, the peaks' relative differences, the clipped shares; over the shorter
-        of run and twin.
-    """
-    n = min(len(run.t), len(twin.t))
-
-    def rel(a, b):
-        return np.abs(a[:n] - b[:n]) / np.max(np.abs(a[:n]))
-
-    moment = rel(run.y["root_moment"], twin.y["root_moment"])
-    largest = max(float(np.max(rel(run.y["pitch"], twin.y["pitch"]))), float(np.max(moment)),
-                  float(np.max(rel(run.control[:, 0], twin.control[:, 0]))) if model.nc else 0.0)
-    over = np.nonzero(moment > 0.01)[0]
-    peaks = {k: abs(float(np.max(np.abs(twin.y[k]))) / float(np.max(np.abs(run.y[k]))) - 1)
-             for k in ("root_moment", "tip_displacement")}
-    return TwinGap(run.name, float(run.t[over[0]]) if len(over) else None, largest, peaks,
-                   (run.saturated_fraction, twin.saturated_fraction), twin)
 
 
 RESPONSE_PANELS = (("plunge", 1.0, "plunge (m)"), ("pitch", float(np.degrees(1.0)), "pitch (deg)"),
