@@ -751,6 +751,12 @@ out.table("integration_check", ["run", "pitch", "tip displacement", "root moment
 # 2026-12-18: the same runs with the numpy reference kinematics, 1e-15 away from the compiled kernel, part
 # alike.) Outputs whose twins differ beyond the portable comparison tolerance are declared round-off sensitive:
 # the comparison tests then check their structure only. Quantities reached before the parting (the peaks) agree.
+# The integrator's Jacobian policy moves even those: measured once (2026-12-19, 1 s of the 110 m/s Dryden closed loop),
+# ROS2 with its Jacobian refreshed at every step instead of when a strain has moved by 0.05 gives a response that
+# differs by 1-2 times its peak, and a refresh at 0.002 still by 6-10 % (the 1-cos closed loop: 8.7 % at the
+# default, 2.4 % at 0.002). So the Dryden closed-loop histories are not converged in the integrator either: like
+# the twins, they are one member of a family, and the table `integration_check` (1-cos runs only) does not cover
+# them.
 
 # %%
 twin_gaps = [tc.twin_gap(model, sims[("dryden", U, "cl")], twin) for (U, _), twin in zip(dryden_cl, twin_runs)]
