@@ -461,7 +461,7 @@ for name in ("lqr", "qs"):
 # %%
 def growth_rates(K_scaled, mus):
     """Largest real part of the closed-loop eigenvalues of A(m) + B(m) K (scaled states) at each m."""
-    return [float(np.max(np.linalg.eigvals(fam_s.at(m)[0] + fam_s.at(m)[1] @ K_scaled).real)) for m in mus]
+    return list(rl.closed_loop_growth_rates(fam_s, K_scaled, mus))
 
 
 out.claim("b747.claim.incidents_motivate_tolerance", status="not-reproducible",

@@ -658,6 +658,31 @@ def _family_at(family, mu):
     return family.A - mu * family.dA, family.B - mu * family.dB
 
 
+def closed_loop_growth_rates(family, K, mus) -> np.ndarray:
+    """The growth rate of the closed loop at each damage degree: the largest real part of eig(A(mu) + B(mu) K).
+
+    Parameters
+    ----------
+    family : object
+        The damaged family x' = (A - mu dA) x + (B - mu dB) u: any object with arrays ``A``, ``B``, ``dA``, ``dB``
+        (e.g. :class:`aselib.aircraft.transport.linear_model.DamagedFamily`).
+    K : numpy.ndarray, shape (m, n)
+        Gain, u = K x.
+    mus : float or array_like
+        Damage degrees.
+
+    Returns
+    -------
+    numpy.ndarray
+        One growth rate per damage degree, 1/s (negative: every mode decays).
+    """
+    rates = []
+    for mu in np.atleast_1d(mus):
+        A, B = _family_at(family, mu)
+        rates.append(float(np.max(np.linalg.eigvals(A + B @ K).real)))
+    return np.array(rates)
+
+
 def closed_loop_max_real(family, K, mus) -> tuple[float, float]:
     """max over mu in `mus` of the largest real part of eig(A(mu) + B(mu) K), and the mu where it occurs.
 
@@ -678,13 +703,12 @@ def closed_loop_max_real(family, K, mus) -> tuple[float, float]:
     mu : float
         Where it occurs.
     """
-    worst, where = -np.inf, float("nan")
-    for mu in np.atleast_1d(mus):
-        A, B = _family_at(family, mu)
-        value = float(np.max(np.linalg.eigvals(A + B @ K).real))
-        if value > worst:
-            worst, where = value, float(mu)
-    return worst, where
+    mus = np.atleast_1d(mus)
+    if mus.size == 0:
+        return -np.inf, float("nan")
+    rates = closed_loop_growth_rates(family, K, mus)
+    worst = int(np.argmax(rates))     # the first of equal maxima, as the scan that kept the larger value gave
+    return float(rates[worst]), float(mus[worst])
 
 
 def linear_response(A_cl, x0, t_end: float, n_steps: int = 2000):

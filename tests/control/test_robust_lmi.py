@@ -277,3 +277,17 @@ def test_knob_sweep_through_a_mapper_matches_the_closed_form_and_the_plain_loop(
     np.testing.assert_array_equal(mapped.mu, plain.mu)
     assert mapped.reasons == plain.reasons and np.isnan(mapped.mu[0])
     assert mapped.mu[1:] == pytest.approx([(v / 2.0 - 0.2) for v in values[1:]], abs=3e-3)
+
+
+def test_closed_loop_growth_rates_are_the_largest_real_part_at_each_damage_degree():
+    # A family whose closed loop is diagonal: A(mu) + B(mu) K = diag(-1 + 2 mu, -3), so the rate is max(-1 + 2 mu, -3).
+    from types import SimpleNamespace
+
+    family = SimpleNamespace(A=np.diag([-1.0, -3.0]), dA=np.diag([-2.0, 0.0]), B=np.zeros((2, 1)),
+                             dB=np.zeros((2, 1)))
+    mus = np.array([0.0, 0.25, 0.5, 1.0])
+    rates = rl.closed_loop_growth_rates(family, np.zeros((1, 2)), mus)
+    assert np.allclose(rates, -1.0 + 2.0 * mus)
+    assert rl.closed_loop_max_real(family, np.zeros((1, 2)), mus) == (1.0, 1.0)
+    worst, where = rl.closed_loop_max_real(family, np.zeros((1, 2)), [])
+    assert worst == -np.inf and math.isnan(where)
