@@ -15,6 +15,8 @@ import json
 import os
 import re
 import threading
+import urllib.error
+import urllib.request
 from pathlib import Path
 from urllib.parse import unquote, urldefrag, urlparse
 
@@ -75,6 +77,15 @@ def browser(tmp_path_factory):
         context.close()
 
 
+def _served(url: str) -> bool:
+    """Whether the test server answers `url` with 200 (fetched outside the browser)."""
+    try:
+        with urllib.request.urlopen(url, timeout=30) as response:
+            return response.status == 200
+    except (urllib.error.URLError, OSError):
+        return False
+
+
 @pytest.fixture(scope="session")
 def visited(book, served, browser):
     """Every page of the site, opened in the browser: its problems, images, links, anchors and tables."""
@@ -86,7 +97,11 @@ def visited(book, served, browser):
     problems: list[str] = []
     page.on("console", lambda message: message.type == "error" and problems.append(f"console: {message.text}"))
     page.on("pageerror", lambda error: problems.append(f"page error: {error}"))
-    page.on("requestfailed", lambda request: problems.append(f"request failed: {request.url}"))
+    # A request the browser gives up on (e.g. the favicon, fetched after load, aborted when the loop navigates on;
+    # seen once in CI) is a problem of the site only if the file is not served: each is fetched again over HTTP
+    # below (a missing file answers 404, which the response handler reports as well).
+    failed: list[tuple[str, str | None]] = []
+    page.on("requestfailed", lambda request: failed.append((request.url, request.failure)))
     page.on("response", lambda response: response.status >= 400
             and problems.append(f"HTTP {response.status}: {response.url}"))
     seen = {}
@@ -95,6 +110,10 @@ def visited(book, served, browser):
         page.goto(served + name, wait_until="load")
         # Math is typeset after load (MathJax 2, on pages that have math).
         page.wait_for_function(MATHJAX_DONE, timeout=30000)
+        for url, failure in failed:
+            if not _served(url):
+                problems.append(f"request failed ({failure}) and the file is not served: {url}")
+        failed.clear()
         info = page.evaluate("""() => ({
             images: [...document.images].map(i => [i.getAttribute('src'), i.complete, i.naturalWidth]),
             links: [...document.querySelectorAll('a[href]')].map(a => a.href),
