@@ -64,18 +64,21 @@ system_packages() {
     fi
 }
 
-# numba compiles the strain-beam kernels and the BWB's flight residual kernel on first use (about 13 s and 40 s)
-# and caches the machine code beside the source; do it here, once per environment and kernel source (numba's
-# cache is keyed by the file's time stamp and size, so a checkout that rewrites a file needs it again; the flight
-# kernel calls the strain-beam one, so its compilation drops its own cache first), so that no notebook or test
-# pays for it.
+# numba compiles the strain-beam kernels, the BWB's flight residual kernel and the MPC step kernel on first use
+# (about 13 s, 40 s and 5 s) and caches the machine code beside the source; do it here, once per environment and
+# kernel source (numba's cache is keyed by the file's time stamp and size, so a checkout that rewrites a file needs
+# it again; the flight kernel calls the strain-beam one, so its compilation drops its own cache first), so that no
+# notebook or test pays for it.
 compile_kernels() {
-    local kernels="aselib/structures/_strain_kernels.py aselib/aircraft/bwb/_flight_kernels.py" want
+    local kernels="aselib/structures/_strain_kernels.py aselib/aircraft/bwb/_flight_kernels.py"
+    kernels="$kernels aselib/control/_mpc_kernels.py"
+    local want
     # shellcheck disable=SC2086
     want="$(sha256sum environment.lock $kernels | cut -d' ' -f1 | tr '\n' ' ')$(stat -c %Y $kernels | tr '\n' ' ')"
     if [ "$(cat "$venv/.kernels.stamp" 2>/dev/null)" != "$want" ]; then
         "$venv/bin/python" -m aselib.structures.compile_kernels &&
-            "$venv/bin/python" -m aselib.aircraft.bwb.compiled && echo "$want" > "$venv/.kernels.stamp"
+            "$venv/bin/python" -m aselib.aircraft.bwb.compiled &&
+            "$venv/bin/python" -m aselib.control.mpc && echo "$want" > "$venv/.kernels.stamp"
     fi
 }
 

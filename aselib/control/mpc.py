@@ -29,13 +29,14 @@ import control as ct
 import numpy as np
 import scipy.linalg as sla
 
-from aselib.control.qp import DaqpQp, DenseActiveSetQp, OsqpQp, QpError, QpSolution
+from aselib.control.qp import DAQP_EXITFLAGS, DaqpQp, DenseActiveSetQp, OsqpQp, QpError, QpSolution
 
 _sum = np.add.reduce  # the ufunc itself, without ndarray.sum's Python wrapper
 
 __all__ = ["MpcModel", "mpc_model", "PredictionMatrices", "prediction_matrices", "TerminalWeight",
            "terminal_weight", "TerminalCheck", "check_terminal_condition", "MpcController", "MpcStep",
-           "ClosedLoopResult", "simulate_closed_loop", "QpError", "unconstrained_gain", "closed_loop_spectral_radius"]
+           "ClosedLoopResult", "simulate_closed_loop", "QpError", "unconstrained_gain", "closed_loop_spectral_radius",
+           "compile_step_kernel"]
 
 
 @dataclass(frozen=True)
@@ -439,6 +440,12 @@ class MpcController:
         The older name of `qp_settings`, for OSQP and the dense path's fallback only.
     qp_settings : dict, optional
         Solver settings for OSQP or DAQP.
+    compiled : bool, optional
+        With solver "daqp": run each :meth:`step` as one compiled kernel that calls DAQP's and numpy's BLAS C
+        functions directly (:mod:`aselib.control._mpc_kernels`; the same operations in the same order as the numpy
+        path, so the same numbers bit for bit) when it is available (DAQP's default settings, an n >= 2 state and
+        Nu m >= 2 variables, a checked DAQP build); ``compiled`` and ``compiled_reason`` tell which path runs.
+        False: the numpy path. Default True.
 
     Raises
     ------
@@ -451,7 +458,8 @@ class MpcController:
 
     def __init__(self, model: MpcModel, Np: int, Nu: int, Q, R, *, Qf=None, terminal: str = "tracked", S=None,
                  u_min=None, u_max=None, du_min=None, du_max=None, L=None, pe_decay: float = 1.0,
-                 solver: str = "auto", osqp_settings: dict | None = None, qp_settings: dict | None = None):
+                 solver: str = "auto", osqp_settings: dict | None = None, qp_settings: dict | None = None,
+                 compiled: bool = True):
         if not isinstance(model, MpcModel):
             raise TypeError("MpcController needs an MpcModel (see mpc_model)")
         if terminal not in ("tracked", "state"):
@@ -531,7 +539,57 @@ class MpcController:
                 self._qp = DaqpQp(self.P, self.constraint_matrix, l, u, settings=qp_settings)
             else:
                 self._qp = OsqpQp(self.P, self.constraint_matrix, l, u, settings=settings)
+        self._compiled_wanted = bool(compiled)
+        self._setup_compiled()
         self.reset()
+
+    def _setup_compiled(self):
+        """The compiled DAQP step's buffers and DAQP workspace (:mod:`aselib.control._mpc_kernels`), or the reason
+        the numpy path runs instead (``compiled_reason``)."""
+        self._F = self._I = self._direct = None
+        self.compiled, self.compiled_reason = False, None
+        n, m = self.model.n_states, self.model.n_controls
+        nU = self.Nu * m
+        if self.solver != "daqp":
+            self.compiled_reason = f"solver {self.solver!r} (the compiled step drives DAQP)"
+        elif not self._compiled_wanted:
+            self.compiled_reason = "compiled=False"
+        elif n < 2 or nU < 2:
+            self.compiled_reason = "a single state or variable (numpy's matmul then does not call cblas_dgemv)"
+        if self.compiled_reason is not None:
+            return
+        from aselib.control._mpc_kernels import (NOT_FINITE, SLOTS, UPDATE_D, UPDATE_FAILED, UPDATE_V, c_entry_points,
+                                                 daqp_mpc_step, step_layout)
+
+        nw, mc = self.model.n_disturbances, self.constraint_matrix.shape[0]
+        blocks = {"Kx": self._Kx, "Kb": self._Kb, "Ke": self._Ke, "Kw": self._Kw, "Kr": self._Kr,
+                  "A": self.model.A, "B": self.model.B, "Bw": self.model.Bw}
+        sizes = {name: M.size for name, M in blocks.items()}
+        sizes.update(q=nU, tmp=nU, static_lower=mc, static_upper=mc, lower=mc, upper=mc, x_pred=n, x_tmp=n, x=nU,
+                     lam=mc)
+        F, I, views, offsets = step_layout(sizes)
+        for name, M in blocks.items():
+            views[name][:] = np.ascontiguousarray(M).ravel()    # row-major copies (gemv with lda = columns)
+        views["static_lower"][:], views["static_upper"][:] = self._bounds_static
+        views["lower"][:], views["upper"][:] = self._bounds            # the clipped bounds the numpy path passes
+        direct = self._qp.direct_workspace(views["q"], views["lower"], views["upper"], views["x"], views["lam"], F,
+                                           offsets["problem"], offsets["result"])
+        if isinstance(direct, str):
+            self.compiled_reason = direct
+            return
+        points = c_entry_points()
+        first = -1 if self._moving_rows is None else self._moving_rows.start
+        for key, value in dict(n=n, m=m, nw=nw, nU=nU, mc=mc, rate=self._rate_weighted, pe=self.L is not None,
+                               first=first, have_pred=0,
+                               mask=UPDATE_V | (UPDATE_D if first >= 0 else 0),
+                               gemv=points["gemv"], update=points["update"], solve=points["solve"],
+                               work=direct.work_address).items():
+            I[SLOTS[key]] = int(value)
+        self._F, self._I, self._direct, self._x_pred_view = F, I, direct, views["x_pred"]
+        self._kernel, self._no_wz = daqp_mpc_step, np.zeros(0)
+        self._kernel_codes = (NOT_FINITE, UPDATE_FAILED)
+        self._have_pred_slot = SLOTS["have_pred"]
+        self.compiled = True
 
     def _bind_views(self):
         """Views into the bound buffer: its two rows (the solver's l and u) and the moving rows of the static bounds
@@ -544,12 +602,24 @@ class MpcController:
 
     def __getstate__(self):
         # a copy (pickling, e.g. to another process of a sweep) would turn the views into separate arrays that no
-        # longer share the buffer: leave them out and bind them again on unpickling
-        return {k: v for k, v in self.__dict__.items() if k not in ("_bound_buffers", "_moving_bounds")}
+        # longer share the buffer: leave them out and bind them again on unpickling; the compiled step's DAQP
+        # workspace is a C object: set up again (an empty active set, as DaqpQp's copy), keeping the prediction
+        state = {k: v for k, v in self.__dict__.items()
+                 if k not in ("_bound_buffers", "_moving_bounds", "_F", "_I", "_direct", "_x_pred_view",
+                              "_kernel", "_no_wz")}
+        if self.__dict__.get("_I") is not None:
+            state["_compiled_prediction"] = (int(self._I[self._have_pred_slot]), self._x_pred_view.copy())
+        return state
 
     def __setstate__(self, state):
+        prediction = state.pop("_compiled_prediction", None)
+        state.setdefault("_compiled_wanted", False)
         self.__dict__.update(state)
         self._bind_views()
+        self._setup_compiled()
+        if prediction is not None and self.compiled:
+            self._I[self._have_pred_slot] = prediction[0]
+            self._x_pred_view[:] = prediction[1]
 
     def reset(self, u_prev=None) -> None:
         """Forget the previous step: u_{k-1} = u_prev (zero by default), no prediction error at the next step.
@@ -560,8 +630,10 @@ class MpcController:
             The input taken as applied before the first step; default zero.
         """
         m = self.model.n_controls
-        self.u_prev = np.zeros(m) if u_prev is None else np.asarray(u_prev, dtype=float).reshape(m)
+        self.u_prev = np.zeros(m) if u_prev is None else np.array(u_prev, dtype=float).reshape(m)  # own, contiguous
         self._x_pred = None
+        if getattr(self, "_I", None) is not None:
+            self._I[self._have_pred_slot] = 0  # the compiled step's "no prediction yet"
         self._U_last = None
         self.k = 0
         # Buffers of one step (the linear term and a scratch product), and the model matrices as arrays.
@@ -687,6 +759,8 @@ class MpcController:
         aselib.control.qp.QpError
             If the QP solver fails (the message names the step).
         """
+        if self.compiled:
+            return self._compiled_step(x, reference, w_preview)
         model = self.model
         n, m, nw = self._sizes
         x = np.asarray(x, dtype=float).reshape(n)
@@ -740,6 +814,40 @@ class MpcController:
         self.u_prev = u_k
         self.k += 1
         return MpcStep(u_k, sol.x, e, sol.solve_time, sol.iterations)
+
+    def _compiled_step(self, x, reference, w_preview):
+        """:meth:`step` by the compiled kernel (aselib.control._mpc_kernels.daqp_mpc_step): the same operations."""
+        n, m, nw = self._sizes
+        x = np.ascontiguousarray(x, dtype=float).reshape(n)
+        wz, n_w, n_r = self._no_wz, 0, 0
+        if w_preview is not None or reference is not None:
+            parts = []
+            if w_preview is not None:
+                parts.append(self._stack(w_preview, nw, self.Np + 1, "w_preview"))
+                n_w = parts[-1].size
+            if reference is not None:
+                Zref = self._stack(reference, self.model.n_tracked, self.Np, "reference")
+                if self.terminal == "state":
+                    Zref = np.r_[Zref[:self._cut], np.zeros(n)]
+                parts.append(Zref)
+                n_r = Zref.size
+            wz = np.concatenate(parts)
+        nU = self.Nu * m
+        out = np.empty(nU + n)
+        flag, iterations, solve_time = self._kernel(x, self.u_prev, wz, n_w, n_r, self._F, self._I, out)
+        if flag <= 0:
+            not_finite, update_failed = self._kernel_codes
+            if flag == not_finite:
+                raise ValueError(f"MPC step {self.k}: measured state is not finite")
+            if flag <= update_failed:
+                raise QpError(f"DAQP update failed at MPC step {self.k}: exit flag {flag - update_failed}")
+            raise QpError(f"DAQP did not solve the QP at MPC step {self.k}: exit flag {flag} "
+                          f"({DAQP_EXITFLAGS.get(flag, 'see DAQP docs')}) after {iterations} iterations")
+        self._qp.note_direct_solve()
+        u_k = out[:m]
+        self.u_prev = u_k
+        self.k += 1
+        return MpcStep(u_k, out[:nU], out[nU:], solve_time, iterations)
 
 
 @dataclass(frozen=True)
@@ -925,3 +1033,35 @@ def closed_loop_spectral_radius(controller: MpcController, plant_A=None, plant_B
     A = controller.model.A if plant_A is None else np.asarray(plant_A, float)
     B = controller.model.B if plant_B is None else np.asarray(plant_B, float)
     return float(max(abs(np.linalg.eigvals(A - B @ unconstrained_gain(controller)))))
+
+
+def compile_step_kernel() -> float:
+    """Compile the compiled DAQP step (or load it from numba's cache) by a short closed loop with preview and reference.
+
+    ``./ase.sh setup`` runs this (``python -m aselib.control.mpc``) so that no notebook or test pays for the
+    compilation.
+
+    Returns
+    -------
+    float
+        Seconds taken (compilation on the first run, a cache load afterwards).
+
+    Raises
+    ------
+    RuntimeError
+        If the compiled step is unavailable in this environment (the reason is in the message).
+    """
+    start = time.perf_counter()
+    model = mpc_model(ct.ss(np.diag([0.9, 0.8]), np.eye(2), np.eye(2), np.zeros((2, 2)), 0.1), 1)
+    ctrl = MpcController(model, 4, 2, np.eye(2), 0.1, S=0.1, u_min=-1, u_max=1, du_min=-0.2, du_max=0.2,
+                         L=np.eye(2), solver="daqp")
+    if not ctrl.compiled:
+        raise RuntimeError(f"the compiled MPC step is unavailable: {ctrl.compiled_reason}")
+    simulate_closed_loop(model.sys, ctrl, np.ones(2), np.ones(5), 5, preview=True, reference=np.ones(2))
+    return time.perf_counter() - start
+
+
+if __name__ == "__main__":
+    import sys
+
+    print(f"MPC step kernel ready ({compile_step_kernel():.1f} s)", file=sys.stderr)

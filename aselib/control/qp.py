@@ -405,19 +405,78 @@ class DaqpQp:
             raise QpError(f"DAQP setup failed: exit flag {flag} ({DAQP_EXITFLAGS.get(flag, 'see DAQP docs')})")
         if settings:
             self._model.settings = dict(settings)
+        self._custom_settings = bool(settings)
         self._l, self._u = l.copy(), u.copy()
         self.n_variables, self.n_constraints = n, A.shape[0]
         self.last_multipliers = np.zeros(A.shape[0])
 
+    @property
+    def last_multipliers(self) -> np.ndarray:
+        """The multipliers of the last solve (of this object's DAQP workspace, or of a direct workspace of
+        :meth:`direct_workspace` if that solved last)."""
+        if self.__dict__.get("_direct_last"):
+            return self._direct_lam.copy()
+        return self._last_multipliers
+
+    @last_multipliers.setter
+    def last_multipliers(self, value):
+        self._last_multipliers, self._direct_last = value, False
+
+    def note_direct_solve(self) -> None:
+        """Record that the workspace of :meth:`direct_workspace` solved last (``last_multipliers`` then reads its
+        multipliers)."""
+        self._direct_last = True
+
+    def direct_workspace(self, f, lower, upper, x, lam, buffer, problem_slot, result_slot):
+        """A second DAQP workspace for the same QP, driven by direct C calls on caller-owned buffers.
+
+        Used by the compiled step of :class:`aselib.control.mpc.MpcController`
+        (:class:`aselib.control._mpc_kernels.DirectDaqp`; set up like this object's ``daqp.Model``, so the same
+        sequence of updates and solves gives the same numbers bit for bit). The new workspace starts from an empty
+        active set and is independent of this object's (:meth:`solve` does not use it).
+
+        Parameters
+        ----------
+        f, lower, upper, x, lam : numpy.ndarray
+            Views into `buffer`: linear term (zeros), clipped bounds (all m rows, ordered), solution, multipliers.
+        buffer : numpy.ndarray of float64
+            The buffer holding them and DAQP's problem and result structures.
+        problem_slot, result_slot : int
+            Float slots of the two structures in `buffer`.
+
+        Returns
+        -------
+        aselib.control._mpc_kernels.DirectDaqp or str
+            The workspace, or the reason it is unavailable (DAQP settings given, an unchecked DAQP build).
+        """
+        from aselib.control._mpc_kernels import DirectDaqp, c_entry_points
+
+        if self._custom_settings:
+            return "DAQP settings were given (the direct path runs DAQP's defaults only)"
+        points = c_entry_points()
+        if "reason" in points:
+            return points["reason"]
+        try:
+            direct = DirectDaqp(points, self._P, self._A_general, self.n_variables, f, lower, upper, x, lam, buffer,
+                                problem_slot, result_slot)
+        except RuntimeError as exc:
+            return str(exc)
+        self._direct_lam = lam
+        return direct
+
     def __getstate__(self):
         # the DAQP workspace is a C object: a copy (another process of a sweep) sets it up again from P, A, l, u,
         # so it starts from an empty active set (the solution is the same to round-off; only the iterations differ)
-        state = {k: v for k, v in self.__dict__.items() if k != "_model"}
+        state = {k: v for k, v in self.__dict__.items() if k not in ("_model", "_direct_lam", "_direct_last")}
+        state["_last_multipliers"] = self.last_multipliers
         state["_settings"] = dict(self._model.settings)
         return state
 
     def __setstate__(self, state):
         settings = state.pop("_settings")
+        state.setdefault("_custom_settings", False)
+        if "last_multipliers" in state:  # pickled before the property
+            state["_last_multipliers"] = state.pop("last_multipliers")
         self.__dict__.update(state)
         n = self._P.shape[0]
         A = np.vstack([np.eye(n), self._A_general]) if self._simple else self._A_general
