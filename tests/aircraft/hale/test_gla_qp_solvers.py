@@ -1,6 +1,6 @@
 """Tests of the QP backends on notebook 03's HALE problem (aselib.control.qp, aselib.control.mpc): OSQP's failure on
-the Dryden case with OSQP's own adaptive-rho threshold, its agreement with DAQP with this project's defaults, and the
-in-place closed-loop step against the plain formulation."""
+the Dryden case with OSQP's own adaptive-rho threshold, its agreement with DAQP with this project's defaults, the
+in-place closed-loop step against the plain formulation, and the compiled DAQP step against the numpy path."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -93,3 +93,24 @@ def test_a_pickled_controller_flies_the_same_closed_loop(hale_dryden):
     a, b = gla.run_gla(setup, ctrl, gust), gla.run_gla(setup, copy, gust)
     assert np.abs(a.u).max() > 0.99 * design.u_max.min()
     np.testing.assert_allclose(b.u, a.u, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("preview", [0, 5])
+def test_compiled_step_flies_notebook_03s_closed_loops_bitwise_as_the_numpy_path(hale_dryden, preview):
+    """The three MPCs of notebook 03 (as design_controllers builds them) with the compiled DAQP step and with the numpy
+    path (compiled=False: DAQP through its Python wrapper) in the Dryden run, without and with a gust preview: the
+    same inputs, outputs, states and DAQP iterations, bit for bit."""
+    design, setup, gust = hale_dryden
+    fast = gla.design_controllers(setup, design)
+    for name in ("mpc", "mpc_pe", "mpc_pe_bias"):
+        c = fast[name]
+        plain = MpcController(c.model, c.Np, c.Nu, c.Q, c.R, Qf=c.Qf, terminal=c.terminal, S=c.S, u_min=c.u_min,
+                              u_max=c.u_max, du_min=c.du_min, du_max=c.du_max, L=c.L,
+                              pe_decay=design.pe_decay if name == "mpc_pe" else 1.0, solver="daqp", compiled=False)
+        assert c.compiled and not plain.compiled and np.array_equal(plain.P, c.P)
+        assert np.array_equal(plain.prediction.Go, c.prediction.Go)
+        a = gla.run_gla(setup, c, gust, preview_steps=preview)
+        b = gla.run_gla(setup, plain, gust, preview_steps=preview)
+        assert np.abs(a.u).max() > 0.99 * design.u_max.min()           # the run reaches the position limits
+        for field in ("u", "y", "x", "iterations"):
+            assert np.array_equal(getattr(a, field), getattr(b, field)), (name, field)
