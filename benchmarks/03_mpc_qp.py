@@ -3,9 +3,12 @@
 Headline case: notebook 03's HALE problem, built as the notebook builds it through aselib (the design data file,
 the 39-state Jones-aero plant, the 13-state quasi-steady prediction model, the "MPC with PE" controller: Np = 30,
 Nu = 10, 2 surfaces, position and rate bounds, L = I, slide 42's G_o), flying 30 s of Dryden turbulence (seed 0),
-the QPs that bind the bounds most. Each step of ``MpcController.step`` is timed whole (linear term, in-place
-bounds, DAQP update and solve, bookkeeping) as thread CPU time (less distorted by other processes than wall time;
-both are printed). The cvxpy formulation (DPP: Parameters x, e, u_{k-1}; the condensed matrices as constants)
+the QPs that bind the bounds most. Each step of ``MpcController.step`` is timed whole (linear term, moving bounds,
+DAQP update and solve, model prediction) as thread CPU time (less distorted by other processes than wall time; both
+are printed): the compiled DAQP step (the default; one numba kernel calling DAQP's and numpy's BLAS C functions), the
+numpy path (``compiled=False``: numpy operations and DAQP's Python wrapper; its closed loop must equal the compiled
+one bit for bit, asserted) and OSQP. The whole closed loop (``run_gla``: plant update and bookkeeping around the
+steps, untimed steps) is timed per step too. The cvxpy formulation (DPP: Parameters x, e, u_{k-1}; the condensed matrices as constants)
 solves the *same* QPs recorded from the DAQP run, each timed from setting the parameters to the solution, with
 cvxpy's Clarabel and its OSQP (warm-started); its solutions must agree with DAQP's (asserted: max |U - U_daqp|
 <= 1e-3 of the largest input bound on the HALE problem, see TOLERANCE). The headline ratio is against the faster cvxpy backend.
@@ -118,6 +121,23 @@ def cvxpy_times(ctrl, log, picks):
     return out
 
 
+def numpy_path(ctrl, pe_decay):
+    """The same controller on the numpy path (compiled=False)."""
+    return MpcController(ctrl.model, ctrl.Np, ctrl.Nu, ctrl.Q, ctrl.R, Qf=ctrl.Qf, terminal=ctrl.terminal, S=ctrl.S,
+                         u_min=ctrl.u_min, u_max=ctrl.u_max, du_min=ctrl.du_min, du_max=ctrl.du_max, L=ctrl.L,
+                         pe_decay=pe_decay, solver=ctrl.solver, compiled=False)
+
+
+def loop_time(run, repeats=3):
+    """(thread CPU, wall) seconds of the fastest of `repeats` calls of run()."""
+    best = (np.inf, np.inf)
+    for _ in range(repeats):
+        t0, c0 = time.perf_counter(), time.thread_time()
+        run()
+        best = min(best, (time.thread_time() - c0, time.perf_counter() - t0))
+    return best
+
+
 def hale_case(steps, cvxpy_steps):
     """Notebook 03's HALE "MPC with PE" in Dryden turbulence; returns the printed lines and the headline ratio."""
     from aselib.aircraft.hale import gust_alleviation as gla
@@ -130,11 +150,16 @@ def hale_case(steps, cvxpy_steps):
     n = min(steps, int(round(design.dryden_duration / setup.dt)))
     gust = dryden_time_series(design.dryden_duration, setup.dt, design.speed, design.gust_amplitude,
                               design.dryden_scale_length, 0).w[:n]
-    runs = {}
-    for solver in ("daqp", "osqp"):
-        ctrl = gla.design_controllers(setup, design, solver=solver)["mpc_pe"]
+    runs, names = {}, {"daqp": "daqp compiled", "daqp-numpy": "daqp numpy path", "osqp": "osqp"}
+    for solver in names:
+        ctrl = gla.design_controllers(setup, design, solver=solver.split("-")[0])["mpc_pe"]
+        if solver == "daqp-numpy":
+            ctrl = numpy_path(ctrl, design.pe_decay)
+        assert ctrl.compiled == (solver == "daqp"), ctrl.compiled_reason
         runs[solver] = (ctrl, *timed_closed_loop(ctrl, lambda c=ctrl: gla.run_gla(setup, c, gust)))
     ctrl, res, _, _, log = runs["daqp"]
+    for field in ("u", "y", "x", "iterations"):
+        assert np.array_equal(getattr(res, field), getattr(runs["daqp-numpy"][1], field)), field
     bound = np.r_[ctrl.u_max, ctrl.du_max]
     # the recorded QPs with most active bounds first (the hard ones), then evenly spread ones
     active = np.array([np.count_nonzero(np.abs(r[5]).reshape(-1, 2) >= ctrl.u_max - 1e-9) for r in log])
@@ -148,19 +173,26 @@ def hale_case(steps, cvxpy_steps):
              f"in {100 * np.mean(active > 0):.0f} % of steps; limits {np.round(bound, 4)} rad",
              "times per closed-loop step in ms as median / p95, thread CPU time [wall time]"]
     base = {}
-    for solver in ("daqp", "osqp"):
+    for solver, label in names.items():
         c, r, wall, cpu, _ = runs[solver]
         (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
         base[solver] = cm
-        lines.append(f"  {solver:5s} MpcController.step: {cm:8.4f} / {c95:8.4f}  [{wm:8.4f} / {w95:8.4f}]  "
+        lines.append(f"  {label:15s} MpcController.step: {cm:8.4f} / {c95:8.4f}  [{wm:8.4f} / {w95:8.4f}]  "
                      f"iterations median {np.median(r.iterations):.0f}, max {r.iterations.max()}")
+    lines.append(f"  daqp compiled = numpy path bit for bit over the closed loop (asserted); the compiled step "
+                 f"{base['daqp-numpy'] / base['daqp']:.1f}x faster")
     dU = np.abs(runs["osqp"][1].u - res.u).max()
     lines.append(f"  max |u_osqp - u_daqp| over the closed loop: {dU:.1e} rad (daqp: exact KKT)")
+    loops = {solver: loop_time(lambda c=runs[solver][0]: gla.run_gla(setup, c, gust)) for solver in names}
+    lines.append("  whole closed loop (run_gla, plant update and bookkeeping included) per step, ms, thread CPU "
+                 "[wall]: " + ", ".join(f"{names[s]} {1e3 * c / n:.4f} [{1e3 * w / n:.4f}]"
+                                        for s, (c, w) in loops.items()))
     for solver, (wall, cpu, diff) in cv.items():
         (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
         lines.append(f"  cvxpy {solver:8s} DPP : {cm:8.4f} / {c95:8.4f}  [{wm:8.4f} / {w95:8.4f}]  ({len(cpu)} QPs, "
                      f"max |U - U_daqp| {diff:.1e} rad, asserted <= {tol:.1e}) -> "
-                     f"{cm / base['daqp']:.0f}x the daqp step, {cm / base['osqp']:.1f}x the osqp step")
+                     f"{cm / base['daqp']:.0f}x the compiled daqp step, {cm / base['daqp-numpy']:.0f}x its numpy "
+                     f"path, {cm / base['osqp']:.1f}x the osqp step")
         assert diff <= tol, f"cvxpy/{solver} disagrees with DAQP by {diff:.2e} rad"
     fastest = min(np.median(cpu) for _, cpu, _ in cv.values())
     return lines, fastest / np.median(runs["daqp"][3])
@@ -173,12 +205,13 @@ def random_case(Nu, rate_bounds, steps, cvxpy_steps, amplitude, rng_seed=0):
     w = ss.lfilter(b, a, rng.standard_normal((steps, 2)) * amplitude, axis=0)
     rate = {"du_min": -0.2, "du_max": 0.2} if rate_bounds else {}
     out = {}
-    for solver in ("osqp", "daqp", "dense"):
+    for solver in ("osqp", "daqp", "daqp-numpy", "dense"):
         ctrl = MpcController(model, 30, Nu, np.eye(6), 0.01 * np.eye(3), S=0.1 * np.eye(3), u_min=-1.0,
-                             u_max=1.0, L=np.eye(40), solver=solver, **rate)
+                             u_max=1.0, L=np.eye(40), solver=solver.split("-")[0], compiled=solver == "daqp", **rate)
         out[solver] = (ctrl, *timed_closed_loop(
             ctrl, lambda c=ctrl: simulate_closed_loop(model.sys, c, np.zeros(model.n_states), w, len(w))))
     ctrl, res, _, _, log = out["daqp"]  # exact solutions: the reference for the accuracy columns
+    assert ctrl.compiled and np.array_equal(res.u, out["daqp-numpy"][1].u)  # compiled = numpy path, bit for bit
     picks = np.linspace(0, steps - 1, cvxpy_steps).astype(int)
     cv = cvxpy_times(ctrl, log, np.r_[picks[:1], picks])
     n_active = np.array([np.count_nonzero(np.abs(r[5]) > 1 - 1e-7) for r in log])
@@ -187,17 +220,18 @@ def random_case(Nu, rate_bounds, steps, cvxpy_steps, amplitude, rng_seed=0):
           f"variables, {ctrl.constraint_matrix.shape[0]} constraint rows, {steps} steps; input bound active "
           f"somewhere on the horizon in {100 * np.mean(n_active > 0):.0f} % of steps")
     base = {}
-    for solver in ("osqp", "daqp", "dense"):
+    for solver in ("osqp", "daqp", "daqp-numpy", "dense"):
         c, r, wall, cpu, _ = out[solver]
         (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
         base[solver] = cm
         extra = f", OSQP fallbacks {c._qp.fallbacks}" if solver == "dense" else ""
-        print(f"  {solver:5s} step : {cm:7.3f} / {c95:7.3f}  [{wm:7.3f} / {w95:7.3f}]  iterations median "
+        print(f"  {solver:10s} step : {cm:7.3f} / {c95:7.3f}  [{wm:7.3f} / {w95:7.3f}]  iterations median "
               f"{np.median(r.iterations):.0f}, max {r.iterations.max()}{extra}")
     for solver, (wall, cpu, diff) in cv.items():
         (cm, c95), (wm, w95) = stats_ms(cpu), stats_ms(wall)
         print(f"  cvxpy {solver:8s} DPP: {cm:7.3f} / {c95:7.3f}  [{wm:7.3f} / {w95:7.3f}]  (max |U - U_daqp| "
               f"{diff:.1e}, asserted <= {tol:.1e}) -> {cm / base['daqp']:.0f}x daqp, "
+              f"{cm / base['daqp-numpy']:.0f}x daqp-numpy, "
               f"{cm / base['osqp']:.1f}x osqp, {cm / base['dense']:.1f}x dense")
         assert diff <= tol, f"cvxpy/{solver} disagrees with DAQP by {diff:.2e}"
 
@@ -213,6 +247,7 @@ def main():
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     lines, ratio = hale_case(steps, cvxpy_steps)
     print("\n".join(lines))
+    print(f"load average {os.getloadavg()[0]:.1f} after the HALE case")
     if not args.quick:
         for Nu, rate_bounds in ((30, True), (30, False), (10, True)):
             random_case(Nu, rate_bounds, min(args.steps, 1000), min(args.cvxpy_steps, 60), args.amplitude)

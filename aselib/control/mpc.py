@@ -844,7 +844,7 @@ class MpcController:
             raise QpError(f"DAQP did not solve the QP at MPC step {self.k}: exit flag {flag} "
                           f"({DAQP_EXITFLAGS.get(flag, 'see DAQP docs')}) after {iterations} iterations")
         self._qp.note_direct_solve()
-        u_k = out[:m]
+        u_k = out[:m].copy()  # its own array, as on the numpy path (U and e are views of this step's buffer)
         self.u_prev = u_k
         self.k += 1
         return MpcStep(u_k, out[:nU], out[nU:], solve_time, iterations)

@@ -9,8 +9,11 @@ method that returns an exact KKT point and is warm-started by the previous step'
 :func:`solve_qp_cvxpy` solves the same QP with cvxpy (CLARABEL by default) as an independent check.
 
 In the closed loop, :class:`aselib.control.mpc.MpcController` keeps the per-step data (q and the bound rows that move
-with u_{k-1}) in buffers updated in place and calls :meth:`DaqpQp.solve_prepared`, which skips the conversions and
-checks of :meth:`DaqpQp.solve` (the buffers are valid by construction).
+with u_{k-1}) in buffers updated in place. Its numpy path calls :meth:`DaqpQp.solve_prepared`, which skips the
+conversions and checks of :meth:`DaqpQp.solve` (the buffers are valid by construction); its compiled step (the
+default) drives a second DAQP workspace of the same QP by direct C calls from one numba kernel
+(:meth:`DaqpQp.direct_workspace`, :mod:`aselib.control._mpc_kernels`): the DAQP wrapper's conversions of its
+arguments and results took most of the step (on notebook 03's HALE problem some 15 us around a solve of about 1 us).
 
 OSQP on the HALE Dryden case (notebook 03's "MPC with PE (bias)", 20 variables, 40 rows, Dryden seed 0): with OSQP's
 own adaptive-rho threshold (``adaptive_rho_tolerance`` = 5) step 853 ends "solved inaccurate" after the 4000
