@@ -19,7 +19,8 @@ The package is layered; every import points down this list (``tests/test_archite
     ``lmi`` (solving with explicit statuses), ``generalized_plant``, ``norm_lmi`` (H2, generalised H2, H-infinity),
     ``norm_checks`` (non-LMI optima), ``dynamic_lmi`` (full-order dynamic output feedback), ``two_dof_plant``
     (the 2-DOF controller architecture), ``speed_lft``,
-    ``dscaling``, ``robust_lmi`` (polytopic synthesis), ``lpv``, ``mpc`` and ``qp`` (model-predictive control),
+    ``dscaling``, ``robust_lmi`` (polytopic synthesis), ``lpv``, ``mpc`` and ``qp`` (model-predictive control; the DAQP
+    closed-loop step compiled in the private ``_mpc_kernels``),
     ``block_diagram`` (figures of control loops), ``output_feedback`` (LQ-optimal static output feedback).
 ``aselib.aircraft``
     One package per case study, each on the general packages above and never on another aircraft package:
