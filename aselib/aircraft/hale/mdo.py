@@ -896,6 +896,10 @@ def _run_model(wp: WingProblem) -> None:
 def trim_alphas(wp: WingProblem, tol: float = 1e-10, max_iter: int = 30) -> np.ndarray:
     """Set each point's angle of attack so that lift = n W (secant iteration on OpenAeroStruct's L_equals_W).
 
+    The points share the design but not their angles of attack or states, so their secant iterations are
+    independent: all points take their secant step together and one model run evaluates them all (a point that has
+    converged keeps its angle). Each point's sequence of angles is the one it would follow alone.
+
     Parameters
     ----------
     wp : WingProblem
@@ -916,23 +920,32 @@ def trim_alphas(wp: WingProblem, tol: float = 1e-10, max_iter: int = 30) -> np.n
         If a point's trim does not converge.
     """
     p = wp.prob
-    alphas = []
-    for name in POINTS:
-        a0 = float(p.get_val(f"alpha_{name}", units="deg")[0])
+
+    def residuals():
+        return np.array([float(p.get_val(f"AS_{name}.L_equals_W")[0]) for name in POINTS])
+
+    a0 = np.array([float(p.get_val(f"alpha_{name}", units="deg")[0]) for name in POINTS])
+    _run_model(wp)
+    r0 = residuals()
+    a1 = a0 + 1.0
+    done = np.zeros(len(POINTS), dtype=bool)
+    r1 = r0
+    for _ in range(max_iter):
+        for name, a in zip(POINTS, a1):
+            p.set_val(f"alpha_{name}", a, units="deg")
         _run_model(wp)
-        r0 = float(p.get_val(f"AS_{name}.L_equals_W")[0])
-        a1 = a0 + 1.0
-        for _ in range(max_iter):
-            p.set_val(f"alpha_{name}", a1, units="deg")
-            _run_model(wp)
-            r1 = float(p.get_val(f"AS_{name}.L_equals_W")[0])
-            if abs(r1) < tol:
-                break
-            a0, a1, r0 = a1, a1 - r1 * (a1 - a0) / (r1 - r0), r1
-        else:
-            raise MDOError(f"trim of the {name} point did not converge (L/W - 1 = {r1:.2e})")
-        alphas.append(a1)
-    return np.array(alphas)
+        r1 = residuals()
+        done |= np.abs(r1) < tol
+        if done.all():
+            break
+        step = ~done
+        a_next = a1 - r1 * (a1 - a0) / np.where(step, r1 - r0, 1.0)
+        a0, r0 = np.where(step, a1, a0), np.where(step, r1, r0)
+        a1 = np.where(step, a_next, a1)
+    else:
+        name = POINTS[int(np.argmin(done))]
+        raise MDOError(f"trim of the {name} point did not converge (L/W - 1 = {r1[POINTS.index(name)]:.2e})")
+    return a1
 
 
 def analyse(cfg: MDOConfig, design: WingDesign | None = None) -> WingState:

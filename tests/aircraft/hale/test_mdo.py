@@ -59,6 +59,35 @@ def test_baseline_trim_converges_with_lift_equal_weight(cfg):
     assert 0.0 < st.point("cruise").tip_deflection < st.point("maneuver").tip_deflection
 
 
+def test_simultaneous_trim_follows_each_point_s_own_secant_sequence():
+    """The points' secant iterations run together (one model run for all); the reference trims one point at a time
+    (each with its own model runs), as the implementation did before: the same angles to solver tolerance."""
+    c = mdo.MDOConfig.from_file(num_y=7, n_twist_cp=2, n_thickness_cp=2)
+    design = mdo.WingDesign(c.span0 * 0.95, 1.1, np.array([-2.0, 0.0]), np.array([0.02, 0.04]))
+    wp = mdo.build_problem(c, driver=False)
+    wp.set_design(design)
+    together = mdo.trim_alphas(wp)
+    ref = mdo.build_problem(c, driver=False)
+    ref.set_design(design)
+    p = ref.prob
+    alone = []
+    for name in mdo.POINTS:                          # the sequential secant, point by point
+        a0 = float(p.get_val(f"alpha_{name}", units="deg")[0])
+        p.run_model()
+        r0, a1 = float(p.get_val(f"AS_{name}.L_equals_W")[0]), a0 + 1.0
+        for _ in range(30):
+            p.set_val(f"alpha_{name}", a1, units="deg")
+            p.run_model()
+            r1 = float(p.get_val(f"AS_{name}.L_equals_W")[0])
+            if abs(r1) < 1e-10:
+                break
+            a0, a1, r0 = a1, a1 - r1 * (a1 - a0) / (r1 - r0), r1
+        alone.append(a1)
+    np.testing.assert_allclose(together, alone, rtol=0, atol=1e-8)
+    for name in mdo.POINTS:
+        assert abs(float(wp.prob.get_val(f"AS_{name}.L_equals_W")[0])) < 1e-10
+
+
 def test_optimum_satisfies_constraints_and_kkt(small_optima):
     for r, (c, res) in small_optima.items():
         st = res.state
