@@ -52,7 +52,9 @@ loads:
     commit 592f3a6): the MPC gust-load-alleviation controller on the HALE model lowers the peak root stress of the
     5 m/s, 1-s 1-cos gust by 31.2 % (LQR 32.3 %; the talk's slide 44 prints 41.6 % for MPC). Applied to the
     incremental gust load above 1 g; the manoeuvre point takes the same fraction (an assumption: notebook 03 measured
-    gusts only; the talk's slide 76 shows both envelopes lowered). Swept in the notebook"}
+    gusts only; the talk's slide 76 shows both envelopes lowered). The assumed value of the runs at an assumed r
+    (the sweeps, the slide-65 planform, the start of the controller loops, which compute both reductions on each
+    optimum); swept in the notebook"}
 
 design:
   span_min: {value: 40.0, unit: m, assumption: "design-variable bound, wide enough not to bind at the optimum"}
@@ -85,6 +87,9 @@ dynamics:
   gust_duration: {value: 10.0, unit: s, assumption: "window of the gust simulation, as notebook 04"}
   gust_step: {value: 0.005, unit: s, assumption: "output step of the linear gust simulation, as notebook 04"}
   gust_start_time: {value: 0.5, unit: s, assumption: "the gust front reaches the wing 0.5 s in, as notebook 04"}
+  gla_notebook03_duration: {value: 1.0, unit: s, source: "notebook 03's longest slide-44 1-cos gust (talk slide 44:
+    L_g = 1.0 s, read as a duration; 5 m/s, slide 43), the gust of the MPC reduction (31.2 %) that
+    loads.load_alleviation_reduction assumed; the loop's MPC is also flown in it on the converged wings"}
   stress_weight_factor_on: {value: 100.0, unit: "-", assumption: "the ON controller's rho_s is this factor times
     notebook 04's (data/04 weights.rho_stress): with 04's value the mixed H2/Hg design lowers the ON wing's
     manoeuvre stress peak by 4 % only; 100 is the smallest of 1, 10, 100, 1000 (the notebook's sweep table) that

@@ -36,12 +36,15 @@
 #   (14 CFR 25.337); gust at Pratt's load factor (U_de = 50 ft/s, NACA Rep. 1206). Stress: von Mises ≤ σ_ult/1.5 at
 #   the manoeuvre and gust points; wall ≤ radius; cruise C_L ≤ 0.903 (1.2 V_stall).
 # * *Controller.* The load alleviation controller lowers the load above 1 g by a fraction r,
-#   n_eff = 1 + (1 − r)(n − 1). For the manoeuvre, r is **computed**: notebook 04's laws are synthesised on notebook
-#   02's model of each optimum and flown, and the optimisation and the synthesis alternate to a fixed point
-#   R(r) = r (section 4c; synthesis inside every SLSQP evaluation with finite differences would cost about
-#   fifteen-fold). For the gust, r = 0.31 is **notebook 03's measured MPC peak root-stress reduction** (1-s,
-#   5 m/s gust; the talk's slide 44 prints 41.6 %), assumed: 04's state-feedback laws cannot fly the design gust.
-#   r at both points is also swept, as the named unknown of the bracketing statuses.
+#   n_eff = 1 + (1 − r)(n − 1). At both points r is **computed** on each optimum and the optimisation and the
+#   controller designs alternate to a fixed point R(r) = r (section 4c; synthesis inside every SLSQP evaluation with
+#   finite differences would cost about fifteen-fold). Manoeuvre: notebook 04's laws synthesised on notebook 02's
+#   model of the optimum and flown. Gust: notebook 03's MPC (its weights, horizons, terminal weight, ±10° surface
+#   and 60°/s rate limits, reduced quasi-steady prediction model) designed on notebook 02's model of the optimum and
+#   flown through the optimisation's design gust (Pratt's 1-cos of 25 mean chords at 50 ft/s EAS), r being slide
+#   44's peak root-stress reduction against the controls held (04's state-feedback laws cannot fly that gust).
+#   Before, the gust kept notebook 03's 0.31 (its 5 m/s, 1-s gust), assumed; that value still sets the runs at an
+#   assumed r, and r at both points is swept, as the named unknown of the bracketing statuses.
 # * *Objective.* The source maximises "Endurance" without defining it. We minimise the cruise power P = D V at the
 #   fixed cruise speed (endurance for a given stored energy ∝ 1/P), in which the wing weight enters through the
 #   induced drag of the required lift. The table's *endurance factor* is C_L^{3/2}/C_D of the aircraft (wing +
@@ -65,8 +68,11 @@ elastica_loads = [1.0, 2.0, 5.0, 10.0] # tip-load parameters P L^2 / EI of the e
 rho_stress_factors = [1.0, 10.0, 100.0, 1000.0]   # ON controller's stress weight / notebook 04's, swept (slide 76)
 source_span_max = 55.35                # headline case: span bounded by the source's OFF span sqrt(AR S) [m] (slide 74)
 span_bounded_sweep = [0.6, 0.75]       # extra r of the span-bounded case (0 and the ON value are always run)
-loop_tol = 0.01                        # controller in the loop: tolerance on |R(r) - r| of the manoeuvre reduction
+loop_tol = 0.01                        # controllers in the loop: tolerance on |R(r) - r| of each reduction
 loop_max_iter = 4                      # controller in the loop: outer iterations at most
+gla_gust = "pratt"                     # gust of the MPC design in the loop: "pratt" (the optimisation's design gust:
+                                       # 50 ft/s EAS, 25 mean chords) or "notebook03" (5 m/s lasting 1 s)
+gla_controller = "mpc"                 # notebook 03's MPC in the loop: "mpc" (its 31 % row) or "mpc_pe"
 
 # %%
 import dataclasses
@@ -81,6 +87,7 @@ from aselib.aero import era
 from aselib.aircraft.hale import model as fa
 from aselib.aircraft.hale import norm_design as hd
 from aselib.aircraft.hale import mdo
+from aselib.aircraft.hale import gust_alleviation as gla
 from aselib.aircraft.hale.data import DESIGN_MASS_CALIBRATION
 from aselib.aircraft.hale import mdo_flight as md
 from aselib.dynamics.atmosphere import isa
@@ -278,22 +285,11 @@ out.result("mdo.baseline.endurance_factor", base.endurance_factor, "-", note="sl
 # %%
 # every optimisation of the notebook: the independent ones as sweep cases (aselib.pipeline.sweep.map_cases, local
 # processes), in two waves because the sweeps of r start from the OFF optima of the first wave
-cfg_on = mdo.MDOConfig.from_file(**{**settings, "load_alleviation_reduction": load_alleviation_reduction})
 bounded_settings = {**settings, "span_max": source_span_max}
 bounded_start = dataclasses.replace(mdo.baseline_design(cfg_off), span=source_span_max)  # slide-65 wing cut to it
-wave1 = {"off": (settings, None),
-         "on": ({**settings, "load_alleviation_reduction": load_alleviation_reduction}, None),
-         "fixed_off": ({**settings, "free_planform": False}, None),
-         "fixed_on": ({**settings, "load_alleviation_reduction": load_alleviation_reduction, "free_planform": False},
-                      None),
-         "bounded_off": (bounded_settings, bounded_start)}
-t0 = time.perf_counter()
-first = dict(zip(wave1, map_cases(mdo.optimise_case, list(wave1.values()))))
-t_wave1 = time.perf_counter() - t0
-res_off = first["off"]
-off = res_off.state
 
-# the controller in the loop (section 4c): notebook 04's laws synthesised on notebook 02's model of each optimum
+# the controller in the loop (section 4c): notebook 04's laws and notebook 03's MPC designed on notebook 02's model
+# of each optimum
 dyn = load_parameters(mdo.DATA_FILE)
 design04 = load_parameters(hd.DESIGN_FILE)
 weights04 = hd.HaleDesignWeights.from_file()
@@ -308,23 +304,43 @@ loop_fly = dict(weights=weights04, n_synthesis_modes=n_syn, n_simulation_modes=n
                 altitude=h_cruise, cases=[maneuver_case], altitude_command=h_step, gust_amplitude=gust_tas,
                 gust_length=1.0, gust_start=dyn.si("dynamics.gust_start_time"),   # no gust case in the loop
                 stress_weight_factor=factor_on)
-loop_settings = {k: v for k, v in settings.items() if k != "maneuver_alleviation_reduction"}
-loop_settings["load_alleviation_reduction"] = load_alleviation_reduction   # the gust keeps notebook 03's MPC value
-r_first = cfg_on.maneuver_reduction
+gla_design = gla.load_gla_design()                # notebook 03's MPC design (data/03_mpc_gla_design.yaml)
+gla_gusts = {"pratt": md.GustSpec(gust_tas, length_chords=dyn.si("dynamics.gust_length_chords")),
+             "notebook03": md.GustSpec(gla_design.gust_amplitude, duration=dyn.si("dynamics.gla_notebook03_duration"))}
+loop_gust = dict(design=gla_design, gust=gla_gusts[gla_gust], controller=gla_controller)
+loop_settings = {k: v for k, v in settings.items()
+                 if k not in ("maneuver_alleviation_reduction", "load_alleviation_reduction")}
+# both loops start at the assumed values (manoeuvre, gust): the runs of r assumed
+r_first = (maneuver_reduction if maneuver_reduction >= 0 else load_alleviation_reduction, load_alleviation_reduction)
 
 
 def run_case(case):
-    """One case of the second wave: an optimisation, or a controller-in-the-loop fixed point."""
+    """One case of a wave: an optimisation, or a controller-in-the-loop fixed point."""
     kind, args = case
     if kind == "optimise":
         return mdo.optimise_case(args)
-    return md.controller_in_the_loop(*args, tol=loop_tol, max_iter=loop_max_iter)
+    return md.controller_in_the_loop(*args, gust=loop_gust, tol=loop_tol, max_iter=loop_max_iter)
 
+
+# the free-planform loop starts from the baseline wing at r = 0.31 at both points: its first iterate is the
+# assumed-r ON optimum (one optimisation less); likewise the span-bounded loop's first iterate is the span-bounded
+# optimum at r = 0.31
+wave1 = {"loop_free": ("loop", (loop_settings, None, loop_fly, r_first)),
+         "off": ("optimise", (settings, None)),
+         "bounded_off": ("optimise", (bounded_settings, bounded_start)),
+         "fixed_off": ("optimise", ({**settings, "free_planform": False}, None)),
+         "fixed_on": ("optimise", ({**settings, "load_alleviation_reduction": load_alleviation_reduction,
+                                    "free_planform": False}, None))}
+t0 = time.perf_counter()
+first = dict(zip(wave1, map_cases(run_case, list(wave1.values()))))
+t_wave1 = time.perf_counter() - t0
+res_off = first["off"]
+off = res_off.state
+loop_free = first["loop_free"]
 
 sweep_r = [r for r in reduction_sweep if r not in (0.0, load_alleviation_reduction)]
-bounded_r = [load_alleviation_reduction] + [x for x in span_bounded_sweep if x not in (0.0, load_alleviation_reduction)]
-wave2 = ([("loop", (loop_settings, first["on"].state.design, loop_fly, r_first)),
-          ("loop", ({**loop_settings, "span_max": source_span_max}, first["bounded_off"].state.design, loop_fly,
+bounded_r = [x for x in span_bounded_sweep if x not in (0.0, load_alleviation_reduction)]
+wave2 = ([("loop", ({**loop_settings, "span_max": source_span_max}, first["bounded_off"].state.design, loop_fly,
                     r_first))]
          + [("optimise", ({**settings, "load_alleviation_reduction": r}, off.design)) for r in sweep_r]
          + [("optimise", ({**bounded_settings, "load_alleviation_reduction": r}, first["bounded_off"].state.design))
@@ -332,13 +348,14 @@ wave2 = ([("loop", (loop_settings, first["on"].state.design, loop_fly, r_first))
 t0 = time.perf_counter()
 second = map_cases(run_case, wave2)
 t_wave2 = time.perf_counter() - t0
-loop_free, loop_bounded = second[0], second[1]
-swept_results = dict(zip(sweep_r, second[2:2 + len(sweep_r)]))
-bounded_results = dict(zip(bounded_r, second[2 + len(sweep_r):]))
-on_assumed = first["on"].state                  # r = load_alleviation_reduction assumed at both points
-res_on = loop_free.final                        # the ON optimum: manoeuvre reduction computed (section 4c)
+loop_bounded = second[0]
+swept_results = dict(zip(sweep_r, second[1:1 + len(sweep_r)]))
+bounded_results = {load_alleviation_reduction: loop_bounded.results[0],
+                   **dict(zip(bounded_r, second[1 + len(sweep_r):]))}
+on_assumed = loop_free.results[0].state         # r = load_alleviation_reduction assumed at both points
+res_on = loop_free.final                        # the ON optimum: both reductions computed (section 4c)
 on = res_on.state
-print(f"optimisations: first wave {t_wave1:.1f} s, second wave (with the two controller loops) {t_wave2:.1f} s")
+print(f"optimisations: first wave {t_wave1:.1f} s, second wave {t_wave2:.1f} s (each with a controller loop)")
 
 fig, axes = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
 for res, label in ((res_off, "OFF"), (res_on, "ON (last iterate of the controller loop)")):
@@ -372,53 +389,106 @@ for res, tag in ((res_off, "off"), (res_on, "on")):
     out.result(f"mdo.optimizer.max_violation.{tag}", res.max_violation, "-", note="largest scaled violation")
 
 # %% [markdown]
-# ## 4c. The controller synthesised in the loop
+# ## 4c. The controllers synthesised in the loop
 #
 # Slide 66 synthesises the controller inside the MDA for every candidate wing (step 5). Here the two alternate
-# (`aselib.aircraft.hale.mdo_flight.controller_in_the_loop`), because one synthesis and manoeuvre simulation per
-# design variable per SLSQP iteration (finite differences through the synthesis) would multiply the optimisation's
-# cost about fifteen-fold: (1) the wing is optimised with the manoeuvre load above 1 g reduced by r_k; (2) on that
-# optimum notebook 02's flexible model of the wing is built and notebook 04's two laws are synthesised on it
-# (OFF: H2 tracking; ON: mixed H2/Hg with the stress weight of section 6b), the manoeuvre is flown with each, and
-# R(r_k) = 1 − max(σ_ON − σ_trim)/max(σ_OFF − σ_trim) is the fraction of the stress increment the ON law removes
-# (in the linear closed loop independent of the command's size); (3) r_{k+1} = R(r_k), then secant steps on
-# R(r) − r = 0, until |R − r| ≤ `loop_tol`. The gust point keeps notebook 03's measured MPC reduction (0.31): both
-# of 04's state-feedback laws answer the design gust with elevator demands of tens to hundreds of degrees (section
-# 6b), so no gust reduction can be computed from them. The loop starts at r = 0.31 from the assumed-r optimum (free
-# planform) and from the span-bounded OFF optimum.
+# (`aselib.aircraft.hale.mdo_flight.controller_in_the_loop`), because one synthesis and simulation per design
+# variable per SLSQP iteration (finite differences through the synthesis) would multiply the optimisation's cost
+# about fifteen-fold: (1) the wing is optimised with the manoeuvre and gust loads above 1 g reduced by r_k (one r
+# per point); (2) on that optimum notebook 02's flexible model of the wing is built and
+#
+# * *manoeuvre*: notebook 04's two laws are synthesised on it (OFF: H2 tracking; ON: mixed H2/Hg with the stress
+#   weight of section 6b), the manoeuvre is flown with each, and R_m(r_k) = 1 − max(σ_ON − σ_trim)/max(σ_OFF −
+#   σ_trim) is the fraction of the stress increment the ON law removes (in the linear closed loop independent of the
+#   command's size);
+# * *gust*: notebook 03's MPC is designed on it (`mdo_flight.gust_load_reduction`: 03's 39-state plant with Jones
+#   lags and the gust delay, 03's reduced 13-state quasi-steady prediction model, weights, horizons 30/10, LQR
+#   terminal weight, ±10° surface and 60°/s rate limits) and the plant flies the design gust with the controls held
+#   and with the MPC; R_g(r_k) = 1 − max|Δσ_root|_MPC / max|Δσ_root|_held is slide 44's stress-level reduction (the
+#   root stress of one spar is proportional to its root bending moment). The gust is the optimisation's own
+#   (`gla_gust`): Pratt's 1-cos of 25 mean chords (about 1 s here) at 50 ft/s EAS, 16.8 m/s true — 3.4 times
+#   notebook 03's 5 m/s, so the MPC's surfaces run into their limits and its reduction is lower than in 03's
+#   gusts (both are reported below);
+#
+# (3) r_{k+1} = R(r_k), then secant steps on R(r) − r = 0 per point, until |R − r| ≤ `loop_tol` at both. Both
+# loops start at the assumed r = 0.31 at both points, so their first iterates are the assumed-r optima (free planform
+# from the slide-65 wing, span-bounded from its OFF optimum).
 
 # %%
 rows = []
 for label, lp in (("free planform", loop_free), (f"span <= {source_span_max:g} m", loop_bounded)):
-    for k, (r_k, R_k, res) in enumerate(zip(lp.reductions, lp.computed, lp.results)):
+    for k, res in enumerate(lp.results):
         st = res.state
-        rows.append([label, k, r_k, R_k, R_k - r_k, st.S_planform, st.aspect_ratio, st.wing_mass, st.spar_mass,
-                     st.power / 1e3, res.iterations])
-out.table("controller_loop", ["case", "iteration", "r used (manoeuvre)", "R(r) computed", "R - r", "S_ref [m^2]",
-                              "AR", "wing mass [kg]", "spar mass [kg]", "power [kW]", "SLSQP iterations"], rows,
-          digits=5, caption="Controller in the loop: the manoeuvre load reduction the ON law delivers on each optimum")
+        rm, Rm, rg, Rg = (lp.reductions["maneuver"][k], lp.computed["maneuver"][k], lp.reductions["gust"][k],
+                          lp.computed["gust"][k])
+        ga = lp.gust[k]
+        rows.append([label, k, rm, Rm, rg, Rg, ga.peak_open / 1e6, ga.peak_closed / 1e6,
+                     float(np.degrees(ga.peak_surfaces.max())), st.S_planform, st.aspect_ratio, st.wing_mass,
+                     st.spar_mass, st.power / 1e3, res.iterations])
+out.table("controller_loop", ["case", "iteration", "r used (manoeuvre)", "R computed (manoeuvre)", "r used (gust)",
+                              "R computed (gust)", "gust root stress peak, held [MPa]", "with MPC [MPa]",
+                              "MPC peak surface [deg]", "S_ref [m^2]", "AR", "wing mass [kg]", "spar mass [kg]",
+                              "power [kW]", "SLSQP iterations"], rows, digits=5,
+          caption="Controllers in the loop: the manoeuvre reduction of notebook 04's ON law and the gust reduction "
+                  "of notebook 03's MPC on each optimum (root stress: increments over trim)")
+other_gust = "notebook03" if gla_gust == "pratt" else "pratt"
+gust_txt = {"pratt": f"the optimisation's design gust (Pratt's 1-cos of 25 mean chords, {gust_tas:.1f} m/s true)",
+            "notebook03": f"notebook 03's gust ({gla_design.gust_amplitude:g} m/s lasting "
+                          f"{gla_gusts['notebook03'].duration:g} s)"}
+other = {}
 for tag, lp in (("free", loop_free), ("span_bounded", loop_bounded)):
-    r_fin, R_fin = float(lp.reductions[-1]), float(lp.computed[-1])
-    status_txt = "converged" if lp.converged else f"NOT converged in {lp.reductions.size} iterations"
-    out.result(f"mdo.controller_loop.maneuver_reduction.{tag}", R_fin, "-",
-               note=f"computed by synthesis on the last optimum ({status_txt}, |R - r| = {abs(R_fin - r_fin):.2g}, "
-                    f"tol {loop_tol:g}); the assumed value was {r_first:g} (notebook 03's MPC gust reduction)")
-    out.result(f"mdo.controller_loop.fixed_point_residual.{tag}", abs(R_fin - r_fin), "-",
-               note=f"|R(r) - r| at the last of {lp.reductions.size} outer iterations")
-fig, ax = plt.subplots(figsize=(6, 4))
+    status_txt = "converged" if lp.converged else f"NOT converged in {lp.iterations} iterations"
+    for ch, what in (("maneuver", "synthesis of notebook 04's ON law"), ("gust", f"notebook 03's MPC ({gla_controller}) "
+                                                                               f"in {gust_txt[gla_gust]}")):
+        r_fin, R_fin = float(lp.reductions[ch][-1]), float(lp.computed[ch][-1])
+        out.result(f"mdo.controller_loop.{ch}_reduction.{tag}", R_fin, "-",
+                   note=f"computed by {what} on the last optimum ({status_txt}, |R - r| = {abs(R_fin - r_fin):.2g}, "
+                        f"tol {loop_tol:g}); the assumed value was {load_alleviation_reduction:g} (notebook 03's "
+                        "MPC reduction in its 5 m/s, 1-s gust on notebook 02's aircraft)")
+    out.result(f"mdo.controller_loop.fixed_point_residual.{tag}", lp.residual(), "-",
+               note=f"max over the two points of |R(r) - r| at the last of {lp.iterations} outer iterations")
+    ga = lp.gust[-1]
+    out.result(f"mdo.controller_loop.gust_mpc_peak_surface.{tag}", float(np.degrees(ga.peak_surfaces.max())), "deg",
+               note=f"largest |elevator| or |aileron| of the MPC in the design gust (limit "
+                    f"{np.degrees(gla_design.u_max.max()):g} deg)")
+    # the same MPC on the same converged wing in the other gust: the reduction depends on the gust's size because
+    # the surfaces saturate
+    other[tag] = md.gust_load_reduction(lp.final.state, mdo.MDOConfig.from_file(**loop_settings), gla_design,
+                                        gla_gusts[other_gust], controller=gla_controller)
+    out.result(f"mdo.controller_loop.gust_reduction_{other_gust}_gust.{tag}", other[tag].reduction, "-",
+               note=f"the loop's converged wing, the MPC in {gust_txt[other_gust]} instead (peak surface "
+                    f"{np.degrees(other[tag].peak_surfaces.max()):.1f} deg): not fed back")
+out.claim("mdo.claim.mpc_gust_alleviation_in_mdo",
+          observed=bool(all(lp.computed["gust"][-1] > 0 for lp in (loop_free, loop_bounded))),
+          note="notebook 03's MPC designed on notebook 02's model of each converged optimum lowers the peak root "
+               f"stress in {gust_txt[gla_gust]} by {100 * loop_free.computed['gust'][-1]:.1f} % (free planform) and "
+               f"{100 * loop_bounded.computed['gust'][-1]:.1f} % (span bounded), within its surface limits, and "
+               "the reduction is fed back into the optimisation")
+fig, axes = plt.subplots(1, 2, figsize=(8, 3.8))
 grid = np.linspace(0, 1, 2)
-ax.plot(grid, grid, "k:", lw=1, label="R(r) = r")
-for lp, label, m in ((loop_free, "free planform", "o-"), (loop_bounded, f"span <= {source_span_max:g} m", "s-")):
-    ax.plot(lp.reductions, lp.computed, m, label=label)
-    for k, (x, y) in enumerate(zip(lp.reductions, lp.computed)):
-        ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(4, -10), fontsize=7)
-ax.set_xlabel("manoeuvre load reduction r used by the optimisation")
-ax.set_ylabel("reduction R(r) delivered by the ON law")
-ax.set_title("Controller in the loop: iterates towards R(r) = r")
-ax.legend(fontsize=8)
-out.figure(fig, "controller_loop", r_free=loop_free.reductions, R_free=loop_free.computed,
-           r_bounded=loop_bounded.reductions, R_bounded=loop_bounded.computed)
+arrays = {}
+for ax, ch, title in ((axes[0], "maneuver", "manoeuvre (notebook 04's ON law)"),
+                      (axes[1], "gust", f"gust (notebook 03's MPC)")):
+    ax.plot(grid, grid, "k:", lw=1, label="R(r) = r")
+    for lp, label, m, tag in ((loop_free, "free planform", "o-", "free"),
+                              (loop_bounded, f"span <= {source_span_max:g} m", "s-", "bounded")):
+        ax.plot(lp.reductions[ch], lp.computed[ch], m, label=label)
+        for k, (x, y) in enumerate(zip(lp.reductions[ch], lp.computed[ch])):
+            ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(4, -10), fontsize=7)
+        arrays[f"r_{ch}_{tag}"], arrays[f"R_{ch}_{tag}"] = lp.reductions[ch], lp.computed[ch]
+    ax.set_xlabel("load reduction r used by the optimisation")
+    ax.set_title(title, fontsize=9)
+axes[0].set_ylabel("reduction R(r) delivered")
+axes[0].legend(fontsize=8)
+fig.suptitle("Controllers in the loop: iterates towards R(r) = r at each point", fontsize=10)
+fig.tight_layout()
+out.figure(fig, "controller_loop", **arrays)
 plt.show()
+
+
+def loop_r_text(lp):
+    """The converged reductions of a controller loop, as the notes quote them."""
+    return f"manoeuvre r = {lp.computed['maneuver'][-1]:.3f}, gust r = {lp.computed['gust'][-1]:.3f}, both computed"
 
 # %% [markdown]
 # ## 4d. The optima's spars with geometric nonlinearity (co-rotational beam)
@@ -433,7 +503,9 @@ plt.show()
 # tilting of the lift with it, which the source's coupled MDA would include).
 
 # %%
-cfg_loop_on = mdo.MDOConfig.from_file(**loop_settings, maneuver_alleviation_reduction=float(loop_free.reductions[-1]))
+cfg_loop_on = mdo.MDOConfig.from_file(**loop_settings,
+                                      maneuver_alleviation_reduction=float(loop_free.reductions["maneuver"][-1]),
+                                      load_alleviation_reduction=float(loop_free.reductions["gust"][-1]))
 checks = dict(zip(("off", "on"), map_cases(lambda c: mdo.corotational_check(*c),
                                            [(cfg_off, off.design), (cfg_loop_on, on.design)])))
 rows = []
@@ -513,7 +585,8 @@ b_loop = loop_bounded.final.state
 rows = [[r, st.design.span, st.S_planform, st.aspect_ratio, st.spar_mass, st.wing_mass, st.lift_to_drag,
          st.endurance_factor, st.power / 1e3, 100 * (1 - st.wing_mass / b_off.wing_mass),
          100 * (1 - st.spar_mass / b_off.spar_mass)] for r, st in ((r, bounded[r]) for r in rb)]
-rows.append([f"loop: {loop_bounded.computed[-1]:.3f} (manoeuvre), {load_alleviation_reduction:g} (gust)",
+rows.append([f"loop: {loop_bounded.computed['maneuver'][-1]:.3f} (manoeuvre), "
+             f"{loop_bounded.computed['gust'][-1]:.3f} (gust)",
              b_loop.design.span, b_loop.S_planform, b_loop.aspect_ratio, b_loop.spar_mass, b_loop.wing_mass,
              b_loop.lift_to_drag, b_loop.endurance_factor, b_loop.power / 1e3,
              100 * (1 - b_loop.wing_mass / b_off.wing_mass), 100 * (1 - b_loop.spar_mass / b_off.spar_mass)])
@@ -530,8 +603,7 @@ for r in rb[1:]:
     out.result(f"mdo.span_bounded.spar_mass_reduction_pct.{tag}", 100 * (1 - st.spar_mass / b_off.spar_mass), "%",
                note=f"span <= {source_span_max:g} m, r = {r:g}")
 out.result("mdo.span_bounded.wing_mass_reduction_pct.controller_loop", 100 * (1 - b_loop.wing_mass / b_off.wing_mass),
-           "%", note=f"span <= {source_span_max:g} m, controller in the loop (manoeuvre r = "
-                     f"{loop_bounded.computed[-1]:.3f} computed, gust {load_alleviation_reduction:g})")
+           "%", note=f"span <= {source_span_max:g} m, controllers in the loop ({loop_r_text(loop_bounded)})")
 out.result("mdo.span_bounded.spar_mass_reduction_pct.controller_loop", 100 * (1 - b_loop.spar_mass / b_off.spar_mass),
            "%", note=f"span <= {source_span_max:g} m, controller in the loop")
 for st, tag in ((bounded[0.0], "off"), (b_loop, "on")):
@@ -550,10 +622,9 @@ for st, tag in ((bounded[0.0], "off"), (b_loop, "on")):
 # %%
 common = ("stand-in: OpenAeroStruct VLM + tube spar, cruise-power objective, assumed non-wing mass and drag area; "
           "{ctrl}")
-r_loop = float(loop_free.computed[-1])
 controller_text = {"off": "no load alleviation",
-                   "on": f"controller in the loop: manoeuvre load reduction computed, r = {r_loop:.3f}; gust "
-                         f"r = {load_alleviation_reduction:g} (notebook 03's MPC)"}
+                   "on": f"controllers in the loop: {loop_r_text(loop_free)} (notebook 04's ON law, notebook 03's "
+                         "MPC, each designed on the optimum)"}
 rows = [["S_ref [m^2]", 219.18, off.S_planform, 191.47, on.S_planform],
         ["AR", 13.98, off.aspect_ratio, 14.03, on.aspect_ratio],
         ["L/D", 34.29, off.lift_to_drag, 34.37, on.lift_to_drag],
@@ -700,9 +771,9 @@ for rid, value in (("mdo.spar_thickness.axis_min", both.min()), ("mdo.spar_thick
 # counts the torsional shear, so the two measures are not identical).
 #
 # The ON wing is the controller loop's (section 4c): its manoeuvre reduction was computed with these same laws
-# (the same stress weight), so the manoeuvre here is a consistency check; its gust reduction (0.31) was assumed,
-# and the gust below shows that 04's laws cannot deliver it. The stress weight factor was chosen (2026-12-18) on the
-# assumed-r ON optimum, before the loop, and is kept as an input.
+# (the same stress weight), so the manoeuvre here is a consistency check; its gust reduction comes from notebook
+# 03's MPC in the loop (section 4c), and the gust below shows that 04's laws could not deliver one. The stress
+# weight factor was chosen (2026-12-18) on the assumed-r ON optimum, before the loop, and is kept as an input.
 
 # %%
 def fly(state, rho_factor):
@@ -807,8 +878,8 @@ out.table("dynamic_peaks", ["design", "controller", "manoeuvre n max (g)", "clim
 reduction = 1 - peak(flights["ON"], "maneuver", ON_LAW) / peak(flights["ON"], "maneuver", OFF_LAW)
 out.result("mdo.dynamic.maneuver_stress_reduction_on_wing", 100 * reduction, "%",
            note=f"ON law against OFF law on the ON wing, total manoeuvre peak stress; the ON wing comes from the "
-                f"controller loop, whose r = {loop_free.computed[-1]:.3f} is the same comparison on the stress above "
-                f"trim (section 4c)")
+                f"controller loop, whose manoeuvre r = {loop_free.computed['maneuver'][-1]:.3f} is the same "
+                f"comparison on the stress above trim (section 4c)")
 for label, fl in flights.items():
     law = OFF_LAW if label == "OFF" else ON_LAW
     out.result(f"mdo.dynamic.maneuver_peak_stress.{label.lower()}", peak(fl, "maneuver", law) / 1e6, "MPa",
@@ -848,7 +919,7 @@ for quantity, ys in curves.items():
 #
 # How the optimum moves with the controller's effectiveness r, assumed at both points (r = 0: OFF; 0.31: notebook
 # 03's MPC; 0.42: the talk's slide-44 MPC value): the named unknown of the bracketing statuses below, against which
-# the controller loop's optimum (computed manoeuvre r, gust 0.31) is set. The sweep starts each run from the OFF
+# the controller loop's optimum (both reductions computed) is set. The sweep starts each run from the OFF
 # optimum.
 
 # %%
@@ -891,8 +962,8 @@ swept = [effects(off, st) for st in states]
 # the headline wing-mass claim comes from the span-bounded case (section 4b) and its own sweep of r
 WING = "mdo.wing_mass.reduction_pct"
 out.result("mdo.free_planform.wing_mass_reduction_pct", ours[WING], "%",
-           note=f"free planform, controller in the loop (manoeuvre r = {loop_free.computed[-1]:.3f}, gust "
-                f"{load_alleviation_reduction:g}): the optimum spends the structural saving on span")
+           note=f"free planform, controllers in the loop ({loop_r_text(loop_free)}): the optimum spends the "
+                "structural saving on span")
 ours_free_wing = ours[WING]
 b_on = loop_bounded.final.state                 # span-bounded ON: controller in the loop
 ours[WING] = effects(b_off, b_on)[WING]
@@ -908,8 +979,7 @@ why = {"mdo.s_ref.reduction_pct": "(S_off - S_on)/S_on, the source's basis (rela
        "29 % heavier aircraft (C_L S ratio) ON, although its wing is 5.6 t lighter; slide 74 is not internally "
        "consistent with a fixed flight condition (the source may have let speed or altitude vary)"}
 def loop_r_txt(rid):
-    lp = loop_bounded if rid == WING else loop_free
-    return f"{lp.computed[-1]:.3f}"
+    return loop_r_text(loop_bounded if rid == WING else loop_free)
 
 
 rows = []
@@ -922,13 +992,13 @@ for rid, value in ours.items():
         r_match = float(np.interp(sv.value, sweep_v, sweep_r))
         out.result(rid, value, "%", status="bracketed", sweep=(lo, hi),
                    unknown=f"the controller's load reduction r = {min(sweep_r):g}-{max(sweep_r):g}",
-                   note=f"ours (controller in the loop: manoeuvre r computed, {loop_r_txt(rid)}; gust r = "
-                        f"{load_alleviation_reduction:g}) gives {value:.1f} %; {span_txt} (r at both points), "
+                   note=f"ours (controllers in the loop: {loop_r_txt(rid)}) gives {value:.1f} %; {span_txt} (r "
+                        "at both points), "
                         f"spanning the source at r ~ {r_match:.2f} (direction reproduced). " + why[rid])
     else:
         out.result(rid, value, "%", status="differs",
-                   note=f"ours (controller in the loop: manoeuvre r computed, {loop_r_txt(rid)}; gust r = "
-                        f"{load_alleviation_reduction:g}) gives {value:.1f} %; direction reproduced, magnitude not: "
+                   note=f"ours (controllers in the loop: {loop_r_txt(rid)}) gives {value:.1f} %; direction "
+                        "reproduced, magnitude not: "
                         f"{span_txt} (r at both points). " + why[rid])
     rows.append([rid, sv.value, value, lo, hi])
 out.table("relative_effects", ["claim", "source [%]", "ours, controller in the loop [%]",
@@ -941,42 +1011,67 @@ print(f"computation time {time.perf_counter() - t_start:.1f} s")
 # %% [markdown]
 # ## 7b. What moved, and why
 #
-# Against the previous committed run (2026-12-19), in which the load reduction r = 0.31 was assumed at both points,
-# the dynamic model's wall was constant per OpenAeroStruct element, and q_elastic/q_rigid were not computed.
+# Against the previous committed run (2026-12-19), in which the manoeuvre load reduction was computed in the loop
+# and the gust's was assumed (r = 0.31, notebook 03's MPC in its 5 m/s gust on notebook 02's aircraft).
 
 # %%
-loop_why = "ON optimum from the controller loop (manoeuvre r computed, section 4c) instead of r = 0.31 assumed"
-wall_why = "dynamic model's wall linear between OpenAeroStruct's element centres (was stepped: stress jumps at steps)"
-moved = [["mdo.s_ref.on [m^2]", 212.53, on.S_planform, loop_why],
-         ["mdo.aspect_ratio.on", 20.406, on.aspect_ratio, loop_why],
-         ["mdo.wing_mass.on [kg]", 13411.2, on.wing_mass, loop_why],
-         ["mdo.endurance_factor.on", 32.636, on.endurance_factor, loop_why],
-         ["mdo.s_ref.reduction_pct [%]", 6.206, ours["mdo.s_ref.reduction_pct"], loop_why],
-         ["mdo.endurance_factor.improvement_pct [%]", 5.940, ours["mdo.endurance_factor.improvement_pct"], loop_why],
-         ["mdo.wing_mass.reduction_pct (span <= 55.35 m) [%]", 13.604, ours[WING],
-          "span-bounded ON optimum from its own controller loop"],
-         ["mdo.free_planform.wing_mass_reduction_pct [%]", 5.892, ours_free_wing, loop_why],
-         ["mdo.q_rigid.on / mdo.q_elastic.on", "not computed",
-          f"{weights04.rho_tracking:g} / {weights04.rho_stress * factor_on:g}",
-          "read as slide 66's synthesis weights rho_rigid, rho_elastic: ours are set, not optimised (differs)"],
-         ["mdo.dynamic.maneuver_peak_stress.off [MPa]", 467.39, peak(flights["OFF"], "maneuver", OFF_LAW) / 1e6,
-          wall_why],
-         ["mdo.dynamic.maneuver_peak_stress.on [MPa]", 381.30, peak(flights["ON"], "maneuver", ON_LAW) / 1e6,
-          wall_why + "; and the ON wing of the loop"],
-         ["mdo.dynamic.maneuver_stress_reduction_on_wing [%]", 31.41,
-          100 * (1 - peak(flights["ON"], "maneuver", ON_LAW) / peak(flights["ON"], "maneuver", OFF_LAW)),
-          wall_why + "; and the ON wing of the loop"],
-         ["mdo.dynamic.gust_peak_stress.on [MPa]", 436.03, peak(flights["ON"], "gust", FIXED) / 1e6,
-          wall_why + "; and the ON wing of the loop"],
-         ["mdo.controller_loop.* (new)", "", f"free {loop_free.computed[-1]:.3f}, span-bounded "
-          f"{loop_bounded.computed[-1]:.3f}", "manoeuvre load reduction computed by synthesis on each optimum"],
-         ["mdo.corotational_check.* (new)", "", f"tip {100 * checks['off'].tip_change:.1f} / "
-          f"{100 * checks['on'].tip_change:.1f} %, stress {100 * checks['off'].peak_stress_change:.1f} / "
-          f"{100 * checks['on'].peak_stress_change:.1f} % (OFF / ON)", "co-rotational re-solve of the optima's spars"]]
-for row in moved:              # a row whose value stayed (to 1e-3) did not move: say so, and why
+def gust_binds(res):
+    """Whether the gust point's stress constraint is active at an optimum."""
+    return any("AS_gust" in k and "failure" in k for k in res.active)
+
+
+free_why = (f"free-planform ON optimum: the loop ran a second round because its gust r was off its fixed point "
+            f"(computed {loop_free.computed['gust'][-1]:.3f}, assumed {load_alleviation_reduction:g}), at the "
+            f"manoeuvre's R(0.31) = {loop_free.reductions['maneuver'][-1]:.4f} instead of 0.31; its gust constraint "
+            + ("is active, so the gust r sizes the spar" if gust_binds(res_on) else
+               "is not active, so the gust r itself does not size it (the manoeuvre r's small change does)"))
+bounded_why = (f"span-bounded ON optimum: gust r computed ({loop_bounded.computed['gust'][-1]:.3f}, MPC surfaces "
+               f"saturated in {gust_txt[gla_gust]}) instead of {load_alleviation_reduction:g} assumed; its gust "
+               "constraint " + ("is active (the manoeuvre's computed r is larger), so the gust r sizes the spar"
+                                if gust_binds(loop_bounded.final) else "is not active"))
+prev = {"mdo.s_ref.on": 212.5292, "mdo.aspect_ratio.on": 20.40642, "mdo.wing_mass.on": 13411.17,
+        "mdo.lift_to_drag.on": 36.50657, "mdo.endurance_factor.on": 32.63566, "mdo.s_ref.reduction_pct": 6.205830,
+        "mdo.endurance_factor.improvement_pct": 5.939880, "mdo.free_planform.wing_mass_reduction_pct": 5.891813,
+        "mdo.controller_loop.maneuver_reduction.free": 0.3087926, WING: 26.50664,
+        "mdo.span_bounded.spar_mass_reduction_pct.controller_loop": 32.85541,
+        "mdo.span_bounded.aspect_ratio.on": 18.06464, "mdo.controller_loop.maneuver_reduction.span_bounded": 0.8053941,
+        "mdo.gust_stress_max.axis_max [MPa]": 316.378,
+        "mdo.dynamic.maneuver_peak_stress.on [MPa]": 358.0909, "mdo.dynamic.gust_peak_stress.on [MPa]": 334.2389}
+now = {"mdo.s_ref.on": on.S_planform, "mdo.aspect_ratio.on": on.aspect_ratio, "mdo.wing_mass.on": on.wing_mass,
+       "mdo.lift_to_drag.on": on.lift_to_drag, "mdo.endurance_factor.on": on.endurance_factor,
+       "mdo.s_ref.reduction_pct": ours["mdo.s_ref.reduction_pct"],
+       "mdo.endurance_factor.improvement_pct": ours["mdo.endurance_factor.improvement_pct"],
+       "mdo.free_planform.wing_mass_reduction_pct": ours_free_wing,
+       "mdo.controller_loop.maneuver_reduction.free": loop_free.computed["maneuver"][-1], WING: ours[WING],
+       "mdo.span_bounded.spar_mass_reduction_pct.controller_loop": 100 * (1 - b_on.spar_mass / b_off.spar_mass),
+       "mdo.span_bounded.aspect_ratio.on": b_on.aspect_ratio,
+       "mdo.controller_loop.maneuver_reduction.span_bounded": loop_bounded.computed["maneuver"][-1],
+       "mdo.gust_stress_max.axis_max [MPa]": max(off.point("gust").vonmises.max(),
+                                                 on.point("gust").vonmises.max()) / 1e6,
+       "mdo.dynamic.maneuver_peak_stress.on [MPa]": peak(flights["ON"], "maneuver", ON_LAW) / 1e6,
+       "mdo.dynamic.gust_peak_stress.on [MPa]": peak(flights["ON"], "gust", FIXED) / 1e6}
+bounded_rows = (WING, "mdo.span_bounded.spar_mass_reduction_pct.controller_loop", "mdo.span_bounded.aspect_ratio.on",
+                "mdo.controller_loop.maneuver_reduction.span_bounded")
+why_moved = {"mdo.gust_stress_max.axis_max [MPa]": "the ON wing's static gust envelope at its alleviated Pratt load "
+             f"factor with the computed gust r ({loop_free.computed['gust'][-1]:.3f}, was "
+             f"{load_alleviation_reduction:g}): a higher gust load, still below the allowable"}
+moved = [[rid, prev[rid], now[rid], why_moved.get(rid, bounded_why if rid in bounded_rows else free_why)]
+         for rid in prev]
+moved += [["mdo.controller_loop.gust_reduction.* (new)", "0.31 assumed",
+           f"free {loop_free.computed['gust'][-1]:.3f}, span-bounded {loop_bounded.computed['gust'][-1]:.3f}",
+           f"notebook 03's MPC designed on each optimum and flown through {gust_txt[gla_gust]}"],
+          [f"mdo.controller_loop.gust_reduction_{other_gust}_gust.* (new)", "",
+           f"free {other['free'].reduction:.3f}, span-bounded {other['span_bounded'].reduction:.3f}",
+           f"the same MPC on the converged wings in {gust_txt[other_gust]}: the reduction depends on the gust's size "
+           "(surface saturation)"],
+          ["mdo.claim.mpc_gust_alleviation_in_mdo (new)", "", "see the claims table", "slide 41's claim, now tested"],
+          ["OFF optimum, sweeps of r, fixed planform", "", "within 1e-12", "the trim's secant steps now taken for "
+           "the three points together (same iterates to solver tolerance): the rows move at round-off only, the "
+           "baseline's coupled residual (a solver-tolerance quantity) from 1.93e-8 to "
+           f"{base.point('cruise').coupled_residual:.3g}"]]
+for row in moved:              # a row whose value stayed (to 1e-3) did not move: say so
     if isinstance(row[1], float) and abs(row[2] - row[1]) <= 1e-3 * abs(row[1]):
-        row[3] = (f"unchanged: the loop's computed manoeuvre r ({loop_free.computed[-1]:.3f}) equals the assumed "
-                  f"{r_first:g} within the loop's tolerance, so the first optimum is the fixed point")
+        row[3] = "unchanged to 1e-3 (" + row[3] + ")"
 out.table("what_moved", ["row", "previous run", "this run", "why"], moved, digits=5,
           caption="What moved against the previous committed run, and why")
 
@@ -1002,13 +1097,16 @@ from IPython.display import Markdown, display
 
 lf, lb = loop_free, loop_bounded
 lines = [
-    f"* **Controller in the loop** (section 4c). The manoeuvre load reduction the ON law (notebook 04's mixed "
-    f"H2/Hg design on notebook 02's model of each optimum) delivers: free planform R = {lf.computed[-1]:.3f} after "
-    f"{lf.reductions.size} outer iterations ({'converged' if lf.converged else 'not converged'}, |R - r| = "
-    f"{abs(lf.computed[-1] - lf.reductions[-1]):.2g}); span bounded by {source_span_max:g} m R = "
-    f"{lb.computed[-1]:.3f} after {lb.reductions.size} ({'converged' if lb.converged else 'not converged'}, "
-    f"|R - r| = {abs(lb.computed[-1] - lb.reductions[-1]):.2g}); notebook 03's 0.31 was assumed before. The gust "
-    f"keeps 0.31 (04's laws cannot fly the design gust).",
+    f"* **Controllers in the loop** (section 4c). Manoeuvre: the reduction notebook 04's ON law (mixed H2/Hg, "
+    f"synthesised on notebook 02's model of each optimum) delivers; gust: slide 44's peak root-stress reduction of "
+    f"notebook 03's MPC designed on the same model, in {gust_txt[gla_gust]}. Free planform: manoeuvre "
+    f"{lf.computed['maneuver'][-1]:.3f}, gust {lf.computed['gust'][-1]:.3f} after {lf.iterations} outer iterations "
+    f"({'converged' if lf.converged else 'not converged'}, max |R - r| = {lf.residual():.2g}); span bounded by "
+    f"{source_span_max:g} m: {lb.computed['maneuver'][-1]:.3f} and {lb.computed['gust'][-1]:.3f} after "
+    f"{lb.iterations} ({'converged' if lb.converged else 'not converged'}, {lb.residual():.2g}). The gust's "
+    f"{load_alleviation_reduction:g} was assumed before; in {gust_txt[other_gust]} the same MPC on the converged "
+    f"wings gives {other['free'].reduction:.3f} and {other['span_bounded'].reduction:.3f} (its surfaces saturate "
+    f"in the larger gust).",
     f"* **ON against OFF, free planform**: S_ref {on.S_planform:.1f} vs {off.S_planform:.1f} m^2 (reduction "
     f"{ours['mdo.s_ref.reduction_pct']:.1f} % on the source's basis; source 14.5 %), wing "
     f"{on.wing_mass:.0f} vs {off.wing_mass:.0f} kg ({ours_free_wing:.1f} % lighter), AR {on.aspect_ratio:.2f}, "
@@ -1031,9 +1129,9 @@ lines = [
     f"{peak(flights['ON'], 'maneuver', ON_LAW) / 1e6:.0f} MPa (ON wing, ON law) against the "
     f"{on.sigma_allow / 1e6:.0f} MPa allowable; with the controls held, the design gust gives "
     f"{peak(flights['OFF'], 'gust', FIXED) / 1e6:.0f} and {peak(flights['ON'], 'gust', FIXED) / 1e6:.0f} MPa.",
-    "* **Not done**: the gust reduction from a controller synthesised on each wing (a gust-load alleviation law "
-    "for the design gust, e.g. notebook 03's MPC), the rho weights as design variables, the unsteady panel "
-    "aerodynamics, and the co-rotational beam inside the aerostructural loop (follower aerodynamic loads)."]
+    "* **Not done**: one controller flying both the manoeuvre and the gust (04's laws for the one, 03's MPC for the "
+    "other), the rho weights as design variables, the unsteady panel aerodynamics, and the co-rotational beam "
+    "inside the aerostructural loop (follower aerodynamic loads)."]
 display(Markdown("\n".join(lines)))
 print("\n".join(lines))
 

@@ -2,7 +2,7 @@
 # 02_unified_eom_hale.yaml). Values as printed (units as printed), typos noted. Slides 66-73 print algorithms and
 # diagrams only (XDSM step numbers are not data). Slides 75-76 are figures: their axis ranges are figure-read values.
 notebook: 05_mdo
-verdict: "The slide-74 optimisation is rebuilt on OpenAeroStruct with a stand-in aircraft whose mass is calibrated to slide 74's C_L, and notebook 04's controller is synthesised on notebook 02's model of each optimum in a loop that computes the manoeuvre load reduction (alternating with the optimisation to a fixed point): the OFF magnitudes match (calibrated) and the directions of change with load alleviation hold, but not the sizes (area, endurance factor, and the wing mass with the span bounded at the source's 55.35 m, all short of 14.5, 21.7 and 41.5 %); q_elastic and q_rigid, read as the synthesis weights of slide 66, are set rather than optimised and differ; the flying wing cannot be reproduced."
+verdict: "The slide-74 optimisation is rebuilt on OpenAeroStruct with a stand-in aircraft whose mass is calibrated to slide 74's C_L, and notebook 04's controller and notebook 03's MPC are designed on notebook 02's model of each optimum in a loop that computes the manoeuvre and gust load reductions (alternating with the optimisation to a fixed point): the OFF magnitudes match (calibrated) and the directions of change with load alleviation hold, but not the sizes (area, endurance factor, and the wing mass with the span bounded at the source's 55.35 m, all short of 14.5, 21.7 and 41.5 %); q_elastic and q_rigid, read as the synthesis weights of slide 66, are set rather than optimised and differ; the flying wing cannot be reproduced."
 sources:
   talk: 'H. H. T. Liu, Active Control for Very Flexible Aircraft: An Aeroservoelastic Modeling and Control Study, talk (100 slides), University of Toronto Institute for Aerospace Studies, 5 August 2014'
 entries:
@@ -298,6 +298,13 @@ entries:
     says: "with load alleviation ON q_rigid is lower and q_elastic unchanged"
     form: {less_than: [q_rigid_on, q_rigid_off]}
     note: q_elastic and q_rigid are not defined in the talk
+  - id: mdo.claim.mpc_gust_alleviation_in_mdo
+    kind: claim
+    seed: talk
+    where: slide 41 ('The developed controller is well suited to perform gust load alleviation, an integral part of the aeroservoelastic optimization')
+    says: "the MPC of slides 40-42 performs gust load alleviation as part of the aeroservoelastic optimisation"
+    form: {holds: true}
+    note: "checked as: notebook 03's MPC, designed on notebook 02's model of each converged optimum of the controller loop, lowers the peak root stress of the design gust against the controls held (within its surface limits), and that reduction is the gust reduction the optimisation used (fixed point)"
   - id: mdo.claim.era_reconstructs
     kind: claim
     seed: talk

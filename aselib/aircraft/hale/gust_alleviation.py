@@ -32,14 +32,18 @@ import numpy as np
 import scipy.linalg as sla
 
 from aselib.control.mpc import MpcController, MpcModel, MpcStep, mpc_model, simulate_closed_loop
+from aselib.datafile import DATA_DIR
 
 __all__ = ["GlaSetup", "build_gla_setup", "crippled", "LqrGain", "lqr_gain", "StateFeedback", "GlaRun", "run_gla",
            "GlaMetrics", "gla_metrics", "average_metrics", "stress_reduction", "make_controllers", "MODEL_STATES",
            "bending_stress_modal", "GlaDesign", "load_gla_design", "design_controllers", "SIGNALS", "CONTROLLERS",
            "build_setup_from_design", "one_minus_cosine_runs", "stress_reductions", "dryden_runs",
            "input_weight_sweep", "spans", "preview_sweep", "crossing", "DrydenStatistics", "dryden_statistics",
-           "StressReading", "stress_readings", "run_gla_nonlinear", "one_minus_cosine_gust", "variance_share_below"]
+           "StressReading", "stress_readings", "run_gla_nonlinear", "one_minus_cosine_gust", "variance_share_below",
+           "DESIGN_FILE"]
 
+#: notebook 03's design file (every knob with its source or assumption)
+DESIGN_FILE = DATA_DIR / "03_mpc_gla_design.yaml"
 MODEL_STATES = ("u", "w", "q", "theta", "h")
 #: tracked outputs and their scale to the unit the weights are given in (root stress in MPa)
 OUTPUT_SCALE = {"load_factor": 1.0, "root_stress": 1e-6, "pitch": 1.0, "pitch_rate": 1.0, "altitude": 1.0,
@@ -714,13 +718,13 @@ class GlaDesign:
         return replace(self, **changes)
 
 
-def load_gla_design(path) -> GlaDesign:
+def load_gla_design(path=DESIGN_FILE) -> GlaDesign:
     """Read the design data file (every knob with value, unit and source or assumption).
 
     Parameters
     ----------
-    path : str or pathlib.Path
-        The design file (data/03_mpc_gla_design.yaml).
+    path : str or pathlib.Path, optional
+        The design file; default :data:`DESIGN_FILE` (data/03_mpc_gla_design.yaml).
 
     Returns
     -------

@@ -107,9 +107,115 @@ def test_maneuver_load_reduction_is_the_removed_fraction_of_the_increment():
         md.maneuver_load_reduction(responses, 70.0)
 
 
-def test_controller_loop_feeds_the_computed_reduction_back(cfg):
-    """Small wing problem, two outer iterations: the second optimisation uses R of the first; each optimum's
-    manoeuvre point flies at the load factor its r gives; R is recomputed from that optimum's own synthesis."""
+def test_fixed_point_step_substitutes_first_then_solves_a_linear_map_exactly():
+    """For R(r) = a + b r (per channel) the secant through two iterates is the line itself: the third iterate is the
+    fixed point a / (1 - b) exactly; a channel that did not move takes the substitution r = R(r)."""
+    a, b = np.array([0.2, 0.5]), np.array([0.3, -0.4])
+    R = lambda r: a + b * r                                    # noqa: E731
+    r0 = np.array([0.31, 0.31])
+    r1 = md.fixed_point_step([r0], [R(r0)])
+    np.testing.assert_allclose(r1, R(r0))
+    r2 = md.fixed_point_step([r0, r1], [R(r0), R(r1)])
+    np.testing.assert_allclose(r2, a / (1 - b), rtol=1e-12)
+    np.testing.assert_allclose(R(r2), r2, rtol=1e-12)
+    still = md.fixed_point_step([[0.3, 0.1], [0.3, 0.2]], [[0.4, 0.15], [0.4, 0.25]])
+    assert still[0] == pytest.approx(0.4)                      # channel 0 did not move: substitution
+    assert md.fixed_point_step([[0.5]], [[1.5]])[0] == pytest.approx(0.95)   # clipped
+    with pytest.raises(ValueError, match="one shape"):
+        md.fixed_point_step([[0.1, 0.2]], [[0.1]])
+
+
+@pytest.fixture(scope="module")
+def gla_design():
+    from aselib.aircraft.hale import gust_alleviation as gla
+    return gla.load_gla_design()
+
+
+def test_mpc_on_a_candidate_wing_lowers_the_root_stress(cfg, tapered_state, gla_design):
+    """Notebook 03's MPC designed on notebook 02's model of a candidate wing lowers the peak incremental root stress
+    of a 1-cos gust against the controls held, within its surface limits; the open-loop peak agrees with an
+    independent simulation of the same sampled plant (python-control), and a larger gust that saturates the
+    surfaces is alleviated less."""
+    import control as ct
+
+    small = md.gust_load_reduction(tapered_state, cfg, gla_design, md.GustSpec(5.0, duration=1.0))
+    assert 0.05 < small.reduction < 1.0
+    assert small.peak_closed < small.peak_open
+    assert small.reduction == pytest.approx(1 - small.peak_closed / small.peak_open, rel=1e-12)
+    assert np.all(small.peak_surfaces <= gla_design.u_max + 1e-9)
+    held = small.runs["no_gla"]
+    assert np.all(held.u == 0)
+    plant = md_plant(tapered_state, cfg, gla_design)           # inputs [elevator, aileron, gust]
+    resp = ct.forced_response(ct.ss(plant.A, plant.B[:, 2:3], plant.C, plant.D[:, 2:3], gla_design.dt),
+                              U=held.gust[None, :])
+    root = list(plant.output_labels).index("root_stress")
+    assert np.max(np.abs(resp.outputs[root])) == pytest.approx(small.peak_open, rel=1e-9)
+    big = md.gust_load_reduction(tapered_state, cfg, gla_design, md.GustSpec(20.0, duration=1.0))
+    assert big.peak_surfaces.max() == pytest.approx(gla_design.u_max.max(), rel=1e-6)     # saturated
+    assert big.reduction < small.reduction
+    with pytest.raises(ValueError, match="exactly one of duration"):
+        md.GustSpec(5.0)
+    with pytest.raises(ValueError, match="controller must be"):
+        md.gust_load_reduction(tapered_state, cfg, gla_design, md.GustSpec(5.0, duration=1.0), controller="lqr")
+
+
+def md_plant(state, cfg, design):
+    """The sampled plant of notebook 03's setup on the wing of `state` (built as gust_load_reduction builds it)."""
+    from aselib.aircraft.hale import gust_alleviation as gla
+    setup = gla.build_setup_from_design(design, md.design_aircraft(state, cfg, n_modes=design.plant_modes),
+                                        md.design_aircraft(state, cfg, n_modes=design.model_modes))
+    return setup.plant_d
+
+
+def test_gust_spec_duration_in_mean_chords(tapered_state):
+    spec = md.GustSpec(16.8, length_chords=25.0)
+    chord = tapered_state.S_planform / tapered_state.design.span
+    assert spec.duration_for(tapered_state, 80.0) == pytest.approx(25.0 * chord / 80.0)
+    assert md.GustSpec(5.0, duration=1.0).duration_for(tapered_state, 80.0) == 1.0
+
+
+def test_controller_loop_reaches_the_fixed_point_of_both_reductions(cfg, gla_design):
+    """Small wing problem: the loop's second optimisation uses R of the first at both points; each optimum flies
+    its manoeuvre and gust points at the load factors its r give; at the end, R recomputed independently on the
+    last optimum (a fresh synthesis and MPC design) equals r within the tolerance."""
+    from aselib.datafile import load_parameters
+
+    design04 = load_parameters(hd.DESIGN_FILE)
+    fly = dict(weights=hd.HaleDesignWeights.from_file(), n_synthesis_modes=int(design04.si("synthesis_model.n_modes")),
+               n_simulation_modes=int(design04.si("simulation_model.n_modes")), speed=80.0, altitude=2000.0,
+               cases=[("maneuver", 80.0, 20.0, 0.02)], altitude_command=100.0, gust_amplitude=1.0,
+               gust_length=100.0, gust_start=1.0, stress_weight_factor=100.0)
+    gust = dict(design=gla_design, gust=md.GustSpec(5.0, duration=1.0))
+    settings = dict(num_y=7, n_twist_cp=2, n_thickness_cp=2)
+    tol = 2e-3
+    loop = md.controller_in_the_loop(settings, None, fly, 0.3, gust=gust, tol=tol, max_iter=4)
+    assert loop.channels == ("maneuver", "gust") and loop.converged and loop.iterations >= 2
+    for ch in loop.channels:
+        assert loop.reductions[ch][1] == pytest.approx(np.clip(loop.computed[ch][0], 0, 0.95))
+    for k, res in enumerate(loop.results):
+        st = res.state
+        assert st.point("maneuver").load_factor == pytest.approx(
+            mdo.alleviated_load_factor(2.5, loop.reductions["maneuver"][k]))
+        assert st.point("gust").load_factor == pytest.approx(
+            mdo.alleviated_load_factor(st.n_gust, loop.reductions["gust"][k]))
+    r_m, r_g = loop.reductions["maneuver"][-1], loop.reductions["gust"][-1]
+    c_last = mdo.MDOConfig.from_file(**settings, maneuver_alleviation_reduction=float(r_m),
+                                     load_alleviation_reduction=float(r_g))
+    R_m = md.maneuver_load_reduction(md.fly_design(loop.final.state, c_last, **fly).responses, 80.0)
+    R_g = md.gust_load_reduction(loop.final.state, c_last, **gust).reduction
+    assert R_m == pytest.approx(loop.computed["maneuver"][-1], rel=1e-9)
+    assert R_g == pytest.approx(loop.computed["gust"][-1], rel=1e-9)
+    assert abs(R_m - r_m) <= tol and abs(R_g - r_g) <= tol and loop.residual() <= tol
+    with pytest.raises(ValueError, match="maneuver_alleviation_reduction"):
+        md.controller_in_the_loop({**settings, "maneuver_alleviation_reduction": 0.2}, None, fly, 0.3)
+    with pytest.raises(ValueError, match="load_alleviation_reduction"):
+        md.controller_in_the_loop({**settings, "load_alleviation_reduction": 0.2}, None, fly, 0.3, gust=gust)
+    with pytest.raises(ValueError, match="one value per computed reduction"):
+        md.controller_in_the_loop(settings, None, fly, (0.3, 0.3, 0.3), gust=gust)
+
+
+def test_controller_loop_without_the_gust_holds_its_reduction(cfg):
+    """Manoeuvre only (the gust's r held): one channel, and the held value is reported."""
     from aselib.datafile import load_parameters
 
     design04 = load_parameters(hd.DESIGN_FILE)
@@ -118,15 +224,8 @@ def test_controller_loop_feeds_the_computed_reduction_back(cfg):
                cases=[("maneuver", 80.0, 20.0, 0.02)], altitude_command=100.0, gust_amplitude=1.0,
                gust_length=100.0, gust_start=1.0, stress_weight_factor=100.0)
     settings = dict(num_y=7, n_twist_cp=2, n_thickness_cp=2, load_alleviation_reduction=0.3)
-    loop = md.controller_in_the_loop(settings, None, fly, 0.3, tol=1e-9, max_iter=2)
-    assert loop.reductions.size == 2 and not loop.converged
-    assert loop.reductions[1] == pytest.approx(np.clip(loop.computed[0], 0, 0.95))
-    for r, R, res in zip(loop.reductions, loop.computed, loop.results):
-        assert res.state.point("maneuver").load_factor == pytest.approx(mdo.alleviated_load_factor(2.5, r))
-        assert res.state.point("gust").load_factor == pytest.approx(
-            mdo.alleviated_load_factor(res.state.n_gust, 0.3))
-    c_last = mdo.MDOConfig.from_file(**settings, maneuver_alleviation_reduction=float(loop.reductions[-1]))
-    again = md.fly_design(loop.final.state, c_last, **fly)
-    assert md.maneuver_load_reduction(again.responses, 80.0) == pytest.approx(loop.computed[-1], rel=1e-9)
-    with pytest.raises(ValueError, match="maneuver_alleviation_reduction"):
-        md.controller_in_the_loop({**settings, "maneuver_alleviation_reduction": 0.2}, None, fly, 0.3)
+    loop = md.controller_in_the_loop(settings, None, fly, 0.3, tol=1e-9, max_iter=1)
+    assert loop.channels == ("maneuver",) and loop.gust == [] and not loop.converged
+    np.testing.assert_allclose(loop.gust_reduction_used(), [0.3])
+    assert loop.final.state.point("gust").load_factor == pytest.approx(
+        mdo.alleviated_load_factor(loop.final.state.n_gust, 0.3))
