@@ -470,11 +470,12 @@ arrays = {}
 for ax, ch, title in ((axes[0], "maneuver", "manoeuvre (notebook 04's ON law)"),
                       (axes[1], "gust", f"gust (notebook 03's MPC)")):
     ax.plot(grid, grid, "k:", lw=1, label="R(r) = r")
-    for lp, label, m, tag in ((loop_free, "free planform", "o-", "free"),
-                              (loop_bounded, f"span <= {source_span_max:g} m", "s-", "bounded")):
+    for lp, label, m, tag, offset in ((loop_free, "free planform", "o-", "free", (4, -11)),
+                                      (loop_bounded, f"span <= {source_span_max:g} m", "s-", "bounded", (-10, 5))):
         ax.plot(lp.reductions[ch], lp.computed[ch], m, label=label)
-        for k, (x, y) in enumerate(zip(lp.reductions[ch], lp.computed[ch])):
-            ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(4, -10), fontsize=7)
+        for k in sorted({0, lp.iterations - 1}):     # first and last iterate (the others lie between them)
+            ax.annotate(str(k), (lp.reductions[ch][k], lp.computed[ch][k]), textcoords="offset points",
+                        xytext=(offset[0] + 6 * k, offset[1]), fontsize=7)
         arrays[f"r_{ch}_{tag}"], arrays[f"R_{ch}_{tag}"] = lp.reductions[ch], lp.computed[ch]
     ax.set_xlabel("load reduction r used by the optimisation")
     ax.set_title(title, fontsize=9)
@@ -1020,15 +1021,13 @@ def gust_binds(res):
     return any("AS_gust" in k and "failure" in k for k in res.active)
 
 
-free_why = (f"free-planform ON optimum: the loop ran a second round because its gust r was off its fixed point "
-            f"(computed {loop_free.computed['gust'][-1]:.3f}, assumed {load_alleviation_reduction:g}), at the "
-            f"manoeuvre's R(0.31) = {loop_free.reductions['maneuver'][-1]:.4f} instead of 0.31; its gust constraint "
-            + ("is active, so the gust r sizes the spar" if gust_binds(res_on) else
-               "is not active, so the gust r itself does not size it (the manoeuvre r's small change does)"))
-bounded_why = (f"span-bounded ON optimum: gust r computed ({loop_bounded.computed['gust'][-1]:.3f}, MPC surfaces "
-               f"saturated in {gust_txt[gla_gust]}) instead of {load_alleviation_reduction:g} assumed; its gust "
-               "constraint " + ("is active (the manoeuvre's computed r is larger), so the gust r sizes the spar"
-                                if gust_binds(loop_bounded.final) else "is not active"))
+free_why = (f"free planform: a second loop round (gust r {loop_free.computed['gust'][-1]:.3f}, not 0.31), at "
+            f"manoeuvre r = {loop_free.reductions['maneuver'][-1]:.4f}; gust constraint "
+            + ("active: the gust r sizes the spar" if gust_binds(res_on) else
+               "not active: the small manoeuvre-r change moves it"))
+bounded_why = (f"span bounded: gust r {loop_bounded.computed['gust'][-1]:.3f} computed (MPC saturated), not 0.31; "
+               "gust constraint " + ("active: the gust r sizes the spar" if gust_binds(loop_bounded.final)
+                                     else "not active"))
 prev = {"mdo.s_ref.on": 212.5292, "mdo.aspect_ratio.on": 20.40642, "mdo.wing_mass.on": 13411.17,
         "mdo.lift_to_drag.on": 36.50657, "mdo.endurance_factor.on": 32.63566, "mdo.s_ref.reduction_pct": 6.205830,
         "mdo.endurance_factor.improvement_pct": 5.939880, "mdo.free_planform.wing_mass_reduction_pct": 5.891813,
@@ -1071,7 +1070,7 @@ moved += [["mdo.controller_loop.gust_reduction.* (new)", "0.31 assumed",
            f"{base.point('cruise').coupled_residual:.3g}"]]
 for row in moved:              # a row whose value stayed (to 1e-3) did not move: say so
     if isinstance(row[1], float) and abs(row[2] - row[1]) <= 1e-3 * abs(row[1]):
-        row[3] = "unchanged to 1e-3 (" + row[3] + ")"
+        row[3] = "unchanged to 1e-3; " + row[3]
 out.table("what_moved", ["row", "previous run", "this run", "why"], moved, digits=5,
           caption="What moved against the previous committed run, and why")
 
