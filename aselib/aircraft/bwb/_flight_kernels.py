@@ -29,11 +29,13 @@ from aselib.structures._strain_kernels import station_kinematics, station_twists
 def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, parent_at_end, G, ancestors,
                     st_elem, st_s, series, limit, columns, base, st_cols, st_ncols, mass_pos, Mb, strip_pos, Ma,
                     K, C, thrust_row, thrust_input, g, strip_control, b, d, width, cla, cm0, cd0, cl_d, cm_d, cd_d,
-                    rho, inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step, xdot, Q_out):
+                    pitch_slope, rho, inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step, xdot, Q_out):
     """Fill xdot (B, nx; all but the attitude-state entries) and Q_out (B, nf + n_rb) for states x (B, nx).
 
     up[bi] is the inertial vertical seen in B (third row of B's rotation); strip_control[j] is the column of u that
     deflects strip j (-1: none); thrust_input the column of u of the thrust share, added to Q row thrust_row.
+    pitch_slope[j] is t of a strip pitching about w_x + t w_y (aselib.aircraft.bwb.peers.FlowNormalStrips; zero for
+    the beam-normal strips of aselib.aero.strip): its pitch rate, moment axis (m_x, t m_x, 0) and inflow forcing.
     Stations: the kinematics are computed at st_elem/st_s (the mass stations then the strips, as indexed by
     mass_pos and strip_pos); st_cols[p, :st_ncols[p]] are the Jacobian columns station p can have."""
     n_batch = x.shape[0]
@@ -187,7 +189,8 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
             ext[js, 0] += w1 * v2 - w2 * v1
             ext[js, 1] += w2 * v0 - w0 * v2
             ext[js, 2] += w0 * v1 - w1 * v0
-            uy, uz, wx = urel[js, 1], urel[js, 2], w0
+            tj = pitch_slope[js]
+            uy, uz, wx = urel[js, 1], urel[js, 2], w0 + tj * w1
             lam0 = zero
             for n in range(N):
                 lam0 += x[bi, lam_start + js * N + n] * inflow_b[n]
@@ -215,6 +218,7 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
             wr[1] = fy * width[js]
             wr[2] = fz * width[js]
             wr[3] = mx * width[js]
+            wr[4] = tj * wr[3]
             Mk = Ma[js]
             for a in range(6):
                 acc = zero
@@ -252,14 +256,15 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
         # inflow: A lambda_dot = -(u_y / b) lambda + c (-a_z + u_y w_x + (b/2 - d) a_wx)
         for js in range(ns):
             p = strip_pos[js]
+            tj = pitch_slope[js]
             a_z = ext[js, 2]
-            a_wx = ext[js, 3]
+            a_wx = ext[js, 3] + tj * ext[js, 4]
             for cc in range(st_ncols[p]):
                 c = st_cols[p, cc]
                 a_z += J[p, 2, c] * zd[c]
-                a_wx += J[p, 3, c] * zd[c]
+                a_wx += (J[p, 3, c] + tj * J[p, 4, c]) * zd[c]
             uy = urel[js, 1]
-            force = -a_z + uy * eta[p, 3] + (b[js] / 2 - d[js]) * a_wx
+            force = -a_z + uy * (eta[p, 3] + tj * eta[p, 4]) + (b[js] / 2 - d[js]) * a_wx
             for n in range(N):
                 rl[n] = -(uy / b[js]) * x[bi, lam_start + js * N + n] + force * inflow_c[n]
             for n in range(N):

@@ -6,7 +6,9 @@ force Q by the numba kernel aselib.aircraft.bwb._flight_kernels.flight_residual,
 the kernel's complex specialisation in one call. On notebook 09's BWB (115 states) the numpy residual spends most of
 its time in the overhead of some hundred small array operations around the compiled kinematics
 (benchmarks/09_strain_beam.py measures both in the same run). tests/aircraft/bwb/test_compiled.py checks the two to
-round-off on random states (real and complex) and on a short closed-loop simulation.
+round-off on random states (real and complex) and on a short closed-loop simulation, for the beam-normal strips
+of aselib.aero.strip and the flow-normal strips of aselib.aircraft.bwb.peers (the only two it implements: other
+strips are refused, :func:`strip_pitch_slope`).
 
 Set-up: ``python -m aselib.aircraft.bwb.compiled`` compiles and caches the kernel (``./ase.sh setup`` runs it).
 """
@@ -41,6 +43,8 @@ class CompiledResidual:
     ------
     TypeError
         If `model` is not a FlexibleAircraftBase.
+    NotImplementedError
+        If the model's strips are of a kind the kernel does not implement (:func:`strip_pitch_slope`).
     """
 
     def __init__(self, model: FlexibleAircraftBase):
@@ -48,6 +52,7 @@ class CompiledResidual:
             raise TypeError(f"CompiledResidual needs a FlexibleAircraftBase model, got {type(model).__name__}")
         self.model = model
         beam, aero = model.beam, model.aero
+        pitch_slope = strip_pitch_slope(aero)
         data = model.kernel_data()
         parent, parent_at_end, ancestors = beam.member_tree
         nz = model.nf + model.nrb
@@ -77,7 +82,7 @@ class CompiledResidual:
             K=np.ascontiguousarray(data["stiffness"]), C=np.ascontiguousarray(data["damping"]), thrust_row=data["thrust_row"],
             thrust_input=model.nc, g=model.g, strip_control=flap,
             b=aero.b, d=aero.d, width=aero.width, cla=aero.cla, cm0=aero.cm0, cd0=aero.cd0, cl_d=aero.cl_d,
-            cm_d=aero.cm_d, cd_d=aero.cd_d, rho=float(model.rho), inflow_b=aero.inflow.b, inflow_c=aero.inflow.c,
+            cm_d=aero.cm_d, cd_d=aero.cd_d, pitch_slope=pitch_slope, rho=float(model.rho), inflow_b=aero.inflow.b, inflow_c=aero.inflow.c,
             inflow_A_inv=np.ascontiguousarray(data["inflow_A_inv"]), lam_start=model.index["lam"].start,
             fd_step=flight.FD_STEP)
         self._G = {np.dtype(float): np.ascontiguousarray(beam.elem_G, dtype=float),
@@ -127,7 +132,7 @@ class CompiledResidual:
             self._G[dtype], a["ancestors"], a["st_elem"], a["st_s"], self._series[0], self._series[1], a["columns"],
             a["base"], a["st_cols"], a["st_ncols"], a["mass_pos"], a["Mb"], a["strip_pos"], a["Ma"], a["K"], a["C"],
             a["thrust_row"], a["thrust_input"], a["g"], a["strip_control"], a["b"], a["d"], a["width"], a["cla"],
-            a["cm0"], a["cd0"], a["cl_d"], a["cm_d"], a["cd_d"], a["rho"], a["inflow_b"], a["inflow_c"],
+            a["cm0"], a["cd0"], a["cl_d"], a["cm_d"], a["cd_d"], a["pitch_slope"], a["rho"], a["inflow_b"], a["inflow_c"],
             a["inflow_A_inv"], a["lam_start"], a["fd_step"], xdot, Q)
         xdot[:, self._kinematic] = m.kinematic_rates(X, X[:, m.index["beta"]], Rb)
         return xdot, Q
@@ -161,6 +166,49 @@ class CompiledResidual:
         if not gust:
             return D[:, :a], D[:, a:b], None, None
         return D[:, :a], D[:, a:b], D[:, b:b + ns], D[:, b + ns:]
+
+
+#: the strip methods whose equations the kernel carries (a subclass overriding one of them is another model)
+_STRIP_METHODS = ("strip_wrench", "inflow_forcing", "apparent_mass", "_pitch", "_projection")
+
+
+def strip_pitch_slope(aero) -> np.ndarray:
+    """The slope t per strip of the pitch axis w_x + t w_y that the kernel uses for `aero`'s strips.
+
+    The kernel implements two strip formulations exactly: the beam-normal section of
+    aselib.aero.strip.StripAerodynamics (t = 0) and the section pitched about the flow-normal axis of
+    aselib.aircraft.bwb.peers.FlowNormalStrips (its `pitch_axis_slope`; its streamwise section coefficients are
+    attributes of the strips, read as they are). Any other strip class, including a subclass of either that
+    overrides one of their load, inflow or apparent-mass methods, is refused rather than evaluated by equations
+    that are not its own.
+
+    Parameters
+    ----------
+    aero : aselib.aero.strip.StripAerodynamics
+        The model's strips.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_strips,)
+        t per strip (zeros for the beam-normal strips).
+
+    Raises
+    ------
+    NotImplementedError
+        For strips whose equations the kernel does not implement.
+    """
+    from aselib.aero.strip import StripAerodynamics
+    from aselib.aircraft.bwb.peers import FlowNormalStrips
+
+    kind = type(aero)
+    for known in (FlowNormalStrips, StripAerodynamics):
+        if all(getattr(kind, name, None) is getattr(known, name, None) for name in _STRIP_METHODS):
+            if known is StripAerodynamics:
+                return np.zeros(aero.n_strips)
+            return np.ascontiguousarray(aero.pitch_axis_slope, dtype=float)
+    raise NotImplementedError(
+        f"the compiled residual implements the strips of StripAerodynamics and FlowNormalStrips only, not "
+        f"{kind.__module__}.{kind.__qualname__}: use residual='numpy' (FlexibleAircraftBase.evaluate) for it")
 
 
 def _batch(a, shape, dtype):

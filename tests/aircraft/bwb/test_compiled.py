@@ -1,6 +1,8 @@
 """The compiled residual (aselib.aircraft.bwb.compiled) against its numpy reference FlexibleAircraftBase.evaluate:
 random states (real and complex), both residual branches (with and without strain rates), the half and the whole
 aircraft, the complex-step Jacobians, and a short closed-loop Dryden simulation run both ways."""
+import copy
+
 import numpy as np
 import pytest
 
@@ -108,6 +110,61 @@ def test_a_closed_loop_dryden_simulation_agrees_with_the_numpy_residual(bwb, tri
             assert np.max(np.abs(a.y[key] - b.y[key])) <= 1e-7 * np.max(np.abs(b.y[key]))
     with pytest.raises(ValueError, match="residual"):
         simulate(bwb, cases, t, residual="fortran")
+
+
+@pytest.fixture(scope="module")
+def flow_normal():
+    """The BWB with AeroBeams.jl's streamwise section (FlowNormalStrips: pitch about the flow-normal axis and the
+    streamwise section's coefficients), as notebook 09 builds it, and its trim."""
+    from aselib.aircraft.bwb.peers import GAP_CASES
+    from aselib.aircraft.bwb.variants import ModelSettings
+
+    model = GAP_CASES["flow_normal"].build(ModelSettings(0.0, n_inflow=3), ff.load_model_data(MODEL))
+    return model, model.trim(120.0)
+
+
+@pytest.mark.parametrize("kind", ["real", "complex"])
+def test_compiled_residual_of_flow_normal_strips(flow_normal, kind):
+    model, tr = flow_normal
+    assert np.max(np.abs(model.aero.pitch_axis_slope)) > 0.5            # swept strips: t = tan(sweep) matters
+    rng = np.random.default_rng(7)
+    X, U, wg, wgd = random_inputs(model, tr.x, tr.u, rng, 5)
+    if kind == "complex":
+        X = X + 1e-3j * rng.normal(size=X.shape)
+    res = CompiledResidual(model)
+    xdot, Q = res.evaluate(X, U, wg, wgd)
+    xdot_ref, Q_ref = model.evaluate(X, U, wg, wgd)
+    for part in (np.real, np.imag) if kind == "complex" else (np.real,):
+        assert_round_off(part(Q), part(Q_ref), 1e-8)
+        assert_round_off(part(xdot), part(xdot_ref), 1e-8)
+    # the comparison sees the flow-normal pitch: without the slope the kernel is far from the reference
+    res._args["pitch_slope"] = np.zeros(model.ns)
+    dropped = res.evaluate(X, U, wg, wgd)[0]
+    scale = np.max(np.abs(xdot_ref), axis=0) + 1e-300
+    assert np.max(np.abs(dropped - xdot_ref) / scale) > 1e-4
+
+
+def test_compiled_jacobians_of_flow_normal_strips(flow_normal):
+    model, tr = flow_normal
+    got = CompiledResidual(model).jacobians(tr.x, tr.u)
+    ref = model.jacobians(tr.x, tr.u)
+    for a, b in zip(got, ref):
+        assert_round_off(a, b, 1e-9)
+
+
+def test_compiled_residual_refuses_strips_it_does_not_implement(flow_normal):
+    from aselib.aircraft.bwb.peers import FlowNormalStrips
+
+    class OtherStrips(FlowNormalStrips):
+        def inflow_forcing(self, u, w, accel_z, accel_wx):
+            return 2.0 * super().inflow_forcing(u, w, accel_z, accel_wx)
+
+    model, _ = flow_normal
+    other = ff.SymmetricFlexibleAircraft(model.beam, model.aero, model.altitude)
+    other.aero = copy.copy(model.aero)
+    other.aero.__class__ = OtherStrips
+    with pytest.raises(NotImplementedError, match="OtherStrips"):
+        CompiledResidual(other)
 
 
 def test_compiled_residual_needs_an_aircraft_model():
