@@ -119,6 +119,50 @@ def _adjoint(H, out, inverse, P):
 
 
 @njit(cache=True)
+def element_frames(eps, elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start, Z,
+                   E, T, AdT, work):
+    """The element pass for one strain vector eps (4 n_el): each element's twist xi (n_el, 6), start and end frames
+    H_start, H_end (n_el, 4, 4) along the member tree (parents come first), Ad_start = Ad_{H_start} (n_el, 6, 6)
+    and Z (n_el, 6, 4) = L Ad_start J_l(L xi) S, the base-frame twist per unit strain rate of the element's end.
+    E, T, AdT (4x4, 6x6, 6x6) and work (9, 3, 3) are scratch."""
+    n_el = elem_length.shape[0]
+    for el in range(n_el):
+        xi[el, 0] = 1.0 + eps[4 * el]
+        xi[el, 1] = 0.0
+        xi[el, 2] = 0.0
+        for c in range(1, 4):
+            xi[el, 2 + c] = eps[4 * el + c]
+    for el in range(n_el):
+        p = parent[el]
+        if p < 0:
+            H_start[el] = G[el]
+        elif parent_at_end[el]:
+            _mm(H_end[p], G[el], H_start[el])
+        else:
+            _mm(H_start[p], G[el], H_start[el])
+        _exp_and_tangent(xi[el], elem_length[el], series, limit, E, T, work)
+        _mm(H_start[el], E, H_end[el])
+        _adjoint(H_start[el], Ad_start[el], False, work[8])
+        _mm(Ad_start[el], T, AdT)
+        for i in range(6):
+            for c in range(4):
+                Z[el, i, c] = elem_length[el] * AdT[i, _STRAIN_ROWS[c]]
+
+
+@njit(cache=True)
+def station_frame(xi, s, H_start, Ad_start, series, limit, Hs, O, E, T, AdT, work):
+    """The station pass at arc length s of an element (twist xi, start frame H_start, Ad_start = Ad_{H_start}):
+    its frame Hs = H_start exp(s xi^) (4x4) and O (6x4) = s Ad_start J_l(s xi) S, the base-frame twist per unit
+    strain rate of its own element. E, T, AdT and work are scratch as for :func:`element_frames`."""
+    _exp_and_tangent(xi, s, series, limit, E, T, work)
+    _mm(H_start, E, Hs)
+    _mm(Ad_start, T, AdT)
+    for i in range(6):
+        for c in range(4):
+            O[i, c] = s * AdT[i, _STRAIN_ROWS[c]]
+
+
+@njit(cache=True)
 def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series, limit,
                        columns, base_components, H_out, J_out):
     """Fill H_out (B, n_st, 4, 4) and J_out (B, n_st, 6, n_cols; zeroed by the caller) for strains eps (B, 4 n_el).
@@ -144,37 +188,12 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
     Hs = np.zeros((4, 4), dtype=dt)
     work = np.zeros((9, 3, 3), dtype=dt)         # 0-7: _exp_and_tangent, 8: _adjoint
     for bi in range(n_batch):
-        for el in range(n_el):
-            xi[el, 0] = 1.0 + eps[bi, 4 * el]
-            xi[el, 1] = 0.0
-            xi[el, 2] = 0.0
-            for c in range(1, 4):
-                xi[el, 2 + c] = eps[bi, 4 * el + c]
-        # element frames along the member tree (parents come first)
-        for el in range(n_el):
-            p = parent[el]
-            if p < 0:
-                H_start[el] = G[el]
-            elif parent_at_end[el]:
-                _mm(H_end[p], G[el], H_start[el])
-            else:
-                _mm(H_start[p], G[el], H_start[el])
-            _exp_and_tangent(xi[el], elem_length[el], series, limit, E, T, work)
-            _mm(H_start[el], E, H_end[el])
-            _adjoint(H_start[el], Ad_start[el], False, work[8])
-            _mm(Ad_start[el], T, AdT)
-            for i in range(6):
-                for c in range(4):
-                    Z[el, i, c] = elem_length[el] * AdT[i, _STRAIN_ROWS[c]]
+        element_frames(eps[bi], elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start,
+                       Z, E, T, AdT, work)
         for k in range(n_st):
             el, s = st_elem[k], st_s[k]
-            _exp_and_tangent(xi[el], s, series, limit, E, T, work)
-            _mm(H_start[el], E, Hs)
+            station_frame(xi[el], s, H_start[el], Ad_start[el], series, limit, Hs, own, E, T, AdT, work)
             H_out[bi, k] = Hs
-            _mm(Ad_start[el], T, AdT)
-            for i in range(6):
-                for c in range(4):
-                    own[i, c] = s * AdT[i, _STRAIN_ROWS[c]]
             _adjoint(Hs, Ad, True, work[8])
             first_base = J_out.shape[3] - base_components.shape[0]
             for r in range(base_components.shape[0]):
@@ -204,88 +223,64 @@ def station_twists(eps, rates, base_twist, elem_length, parent, parent_at_end, G
     """Fill eta_out (B, n_st, 6) with the body twists J(eps) (eps_dot, beta) of the stations, without forming J.
 
     rates (B, 4 n_el) are the strain rates (zero for a strain left out of J), base_twist (B, 6) the base frame's
-    body twist (zero in the components that are not free). The same closed forms as station_kinematics, summed
-    before the adjoint: eta = Ad_{H^-1} (sum over ancestors of Z_e eps_dot_e + Ad_{H_start} J_l(s xi) S s
-    eps_dot_el + beta), a few 6-vectors per station instead of the columns of J (for the strain-rate derivative
-    of the Jacobians along eps_dot, which needs J(eps +- h eps_dot) only through these products)."""
+    body twist (zero in the components that are not free). The same element and station passes as
+    station_kinematics (:func:`element_frames`, :func:`station_frame`), summed before the adjoint:
+    eta = Ad_{H^-1} (sum over ancestors of Z_e eps_dot_e + O eps_dot_el + beta), a few 6-vectors per station
+    instead of the columns of J (for the strain-rate derivative of the Jacobians along eps_dot, which needs
+    J(eps +- h eps_dot) only through these products)."""
     n_batch, n_el = eps.shape[0], elem_length.shape[0]
     n_st = st_elem.shape[0]
     dt = eta_out.dtype
     xi = np.zeros((n_el, 6), dtype=dt)
     H_start = np.zeros((n_el, 4, 4), dtype=dt)
     H_end = np.zeros((n_el, 4, 4), dtype=dt)
+    Z = np.zeros((n_el, 6, 4), dtype=dt)
     Zr = np.zeros((n_el, 6), dtype=dt)            # Z_e eps_dot_e: the base-frame twist element e's rates give
     Vs = np.zeros((n_el, 6), dtype=dt)            # sum over the ancestors of each element
     E = np.zeros((4, 4), dtype=dt)
     T = np.zeros((6, 6), dtype=dt)
+    AdT = np.zeros((6, 6), dtype=dt)
     Ad_start = np.zeros((n_el, 6, 6), dtype=dt)
     Ad = np.zeros((6, 6), dtype=dt)
     Hs = np.zeros((4, 4), dtype=dt)
-    sr = np.zeros(6, dtype=dt)
-    tr = np.zeros(6, dtype=dt)
+    O = np.zeros((6, 4), dtype=dt)
     V = np.zeros(6, dtype=dt)
     work = np.zeros((9, 3, 3), dtype=dt)
     for bi in range(n_batch):
-        for el in range(n_el):
-            xi[el, 0] = 1.0 + eps[bi, 4 * el]
-            xi[el, 1] = 0.0
-            xi[el, 2] = 0.0
-            for c in range(1, 4):
-                xi[el, 2 + c] = eps[bi, 4 * el + c]
-        for el in range(n_el):
-            p = parent[el]
-            if p < 0:
-                H_start[el] = G[el]
-            elif parent_at_end[el]:
-                _mm(H_end[p], G[el], H_start[el])
-            else:
-                _mm(H_start[p], G[el], H_start[el])
-            _exp_and_tangent(xi[el], elem_length[el], series, limit, E, T, work)
-            _mm(H_start[el], E, H_end[el])
-            _adjoint(H_start[el], Ad_start[el], False, work[8])
-            # Z_e r_e = L Ad_start T(L xi) S r_e
-            for i in range(6):
-                sr[i] = 0.0 * xi[0, 0]
-            for c in range(4):
-                sr[_STRAIN_ROWS[c]] = rates[bi, 4 * el + c]
-            for i in range(6):
-                acc = 0.0 * xi[0, 0]
-                for r in range(6):
-                    acc += T[i, r] * sr[r]
-                tr[i] = acc
-            for i in range(6):
-                acc = 0.0 * xi[0, 0]
-                for r in range(6):
-                    acc += Ad_start[el, i, r] * tr[r]
-                Zr[el, i] = elem_length[el] * acc
+        element_frames(eps[bi], elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start,
+                       Z, E, T, AdT, work)
         for el in range(n_el):
             for i in range(6):
                 acc = 0.0 * xi[0, 0]
-                for e2 in range(n_el):
-                    if ancestors[el, e2]:
-                        acc += Zr[e2, i]
-                Vs[el, i] = acc
+                for c in range(4):
+                    acc += Z[el, i, c] * rates[bi, 4 * el + c]
+                Zr[el, i] = acc
+        ancestor_sums(Zr, ancestors, Vs)
         for k in range(n_st):
             el, s = st_elem[k], st_s[k]
-            _exp_and_tangent(xi[el], s, series, limit, E, T, work)
-            _mm(H_start[el], E, Hs)
+            station_frame(xi[el], s, H_start[el], Ad_start[el], series, limit, Hs, O, E, T, AdT, work)
             for i in range(6):
-                sr[i] = 0.0 * xi[0, 0]
-            for c in range(4):
-                sr[_STRAIN_ROWS[c]] = rates[bi, 4 * el + c]
-            for i in range(6):
-                acc = 0.0 * xi[0, 0]
-                for r in range(6):
-                    acc += T[i, r] * sr[r]
-                tr[i] = acc
-            for i in range(6):
-                acc = 0.0 * xi[0, 0]
-                for r in range(6):
-                    acc += Ad_start[el, i, r] * tr[r]
-                V[i] = Vs[el, i] + s * acc
+                acc = Vs[el, i] + base_twist[bi, i]
+                for c in range(4):
+                    acc += O[i, c] * rates[bi, 4 * el + c]
+                V[i] = acc
             _adjoint(Hs, Ad, True, work[8])
             for i in range(6):
                 acc = 0.0 * xi[0, 0]
                 for r in range(6):
-                    acc += Ad[i, r] * (V[r] + base_twist[bi, r])
+                    acc += Ad[i, r] * V[r]
                 eta_out[bi, k, i] = acc
+
+
+@njit(cache=True)
+def ancestor_sums(per_element, ancestors, out):
+    """out[e] = sum of per_element[e2] over the (strict) ancestors e2 of e: the base-frame twist at the start of
+    every element from the elements above it (per_element (n_el, 6), ancestors[e, e2] as station_kinematics)."""
+    n_el = per_element.shape[0]
+    for el in range(n_el):
+        for i in range(out.shape[1]):
+            acc = 0.0 * per_element[0, 0]
+            for e2 in range(n_el):
+                if ancestors[el, e2]:
+                    acc += per_element[e2, i]
+            out[el, i] = acc

@@ -22,7 +22,8 @@ import time
 import numpy as np
 
 from aselib.aircraft.bwb import flight
-from aselib.aircraft.bwb._flight_kernels import flight_residual
+from aselib.aircraft.bwb import _flight_kernels
+from aselib.aircraft.bwb._flight_kernels import flight_residual, ros2_run
 from aselib.aircraft.bwb.flight import FlexibleAircraftBase
 from aselib.structures import strain_beam
 from aselib.structures.strain_beam import COMPLEX_STEP
@@ -55,21 +56,11 @@ class CompiledResidual:
         pitch_slope = strip_pitch_slope(aero)
         data = model.kernel_data()
         parent, parent_at_end, ancestors = beam.member_tree
-        nz = model.nf + model.nrb
         stations = np.concatenate([data["mass_stations"], aero.stations]).astype(np.int64)
         self._mass_pos = np.arange(len(data["mass_stations"]), dtype=np.int64)
         self._strip_pos = len(data["mass_stations"]) + np.arange(aero.n_strips, dtype=np.int64)
         columns, base = beam.jacobian_columns(model.free, data["rigid_components"])
-        # the columns a station's Jacobian can have: strains of its own element and of its ancestors, then B's
         st_elem = beam.st_elem[stations].astype(np.int64)
-        cols = np.full((len(stations), nz), -1, dtype=np.int64)
-        ncols = np.zeros(len(stations), dtype=np.int64)
-        for p, el in enumerate(st_elem):
-            moving = [e2 for e2 in range(beam.n_elements) if e2 == el or ancestors[el, e2]]
-            c = sorted(int(columns[4 * e2 + k]) for e2 in moving for k in range(4) if columns[4 * e2 + k] >= 0)
-            c += list(range(nz - len(base), nz))
-            cols[p, :len(c)] = c
-            ncols[p] = len(c)
         flap = np.full(aero.n_strips, -1, dtype=np.int64)
         on = aero.flap_id >= 0
         flap[on] = np.asarray(model.flap_columns())[aero.flap_id[on]]
@@ -77,7 +68,7 @@ class CompiledResidual:
             free=model.free.astype(np.int64), eps0=np.asarray(beam.eps0, float), n_rb=model.nrb,
             elem_length=beam.elem_length, parent=parent, parent_at_end=parent_at_end,
             ancestors=ancestors, st_elem=st_elem, st_s=np.asarray(beam.st_s[stations], float),
-            columns=columns, base=base, st_cols=cols, st_ncols=ncols, mass_pos=self._mass_pos,
+            columns=columns, base=base, mass_pos=self._mass_pos,
             Mb=np.ascontiguousarray(data["station_inertias"]), strip_pos=self._strip_pos, Ma=np.ascontiguousarray(model.Ma),
             K=np.ascontiguousarray(data["stiffness"]), C=np.ascontiguousarray(data["damping"]), thrust_row=data["thrust_row"],
             thrust_input=model.nc, g=model.g, strip_control=flap,
@@ -88,9 +79,72 @@ class CompiledResidual:
         self._G = {np.dtype(float): np.ascontiguousarray(beam.elem_G, dtype=float),
                    np.dtype(complex): np.ascontiguousarray(beam.elem_G, dtype=complex)}
         self._series = (strain_beam.KERNEL_SERIES, strain_beam.SERIES_LIMIT)
+        self._attitude = _step_attitude(model)
         self._kinematic = np.ones(model.nx, bool)      # the attitude entries, filled by the model's own rates
         self._kinematic[:2 * model.nf + model.nrb] = False
         self._kinematic[model.index["lam"]] = False
+
+    def _residual_args(self):
+        a = self._args
+        return (a["free"], a["eps0"], a["n_rb"], a["elem_length"], a["parent"], a["parent_at_end"],
+                self._G[np.dtype(float)], a["ancestors"], a["st_elem"], a["st_s"], self._series[0], self._series[1],
+                a["columns"], a["base"], a["mass_pos"], a["Mb"], a["strip_pos"], a["Ma"], a["K"], a["C"],
+                a["thrust_row"], a["thrust_input"], a["g"], a["strip_control"], a["b"], a["d"], a["width"], a["cla"],
+                a["cm0"], a["cd0"], a["cl_d"], a["cm_d"], a["cd_d"], a["pitch_slope"], a["rho"], a["inflow_b"],
+                a["inflow_c"], a["inflow_A_inv"], a["lam_start"], a["fd_step"])
+
+    @property
+    def has_step_loop(self) -> bool:
+        """Whether :meth:`run_steps` can integrate this model: its attitude is one the compiled loop carries (the
+        pitch plane of SymmetricFlexibleAircraft, the quaternion of FlexibleAircraft6DOF), otherwise the caller
+        steps in Python around :meth:`evaluate`."""
+        return self._attitude is not None
+
+    def run_steps(self, k, k_end, check_first, rows, X, Xs, inverses, ref_state, strain_limit, WG, WGD, UT, K, XT,
+                  h, control_limit, actuator_time, refresh_pitch, max_pitch, max_strain, sat_steps, max_err,
+                  evaluations, stale, failed, worst) -> int:
+        """ROS2 steps of :func:`aselib.aircraft.bwb.simulation.simulate` for the live rows, compiled
+        (aselib.aircraft.bwb._flight_kernels.ros2_run): the same stages, servo, clipping, refresh test and
+        divergence tests as simulate's Python loop, until grid index `k_end`, a step whose iteration matrix must be
+        recomputed first (`stale` marks the rows; the step is not taken) or a step at which a row diverges
+        (`failed`: 1 not finite, 2 pitch, 3 strain, the worst free strain in `worst`). The arrays are simulate's
+        own and are updated in place.
+
+        Parameters
+        ----------
+        k, k_end : int
+            First and last grid index.
+        check_first : bool
+            Apply the refresh test before the first step (False right after the caller refreshed).
+        rows : numpy.ndarray of int64
+            The live rows of the batch.
+        X, Xs, inverses, ref_state, strain_limit, WG, WGD, UT, K, XT : numpy.ndarray
+            simulate's states (B, na), stored states (B, n_t, na), step inverses, states of the last refresh,
+            strain refresh limit per row, gusts and rates (B, n_t, ns), trim inputs and states, gains (B, nc, nx).
+        h, control_limit, actuator_time, refresh_pitch, max_pitch, max_strain : float
+            Step (s) and simulate's options.
+        sat_steps, max_err, evaluations, stale, failed, worst : numpy.ndarray
+            Per-row counters and flags, updated.
+
+        Returns
+        -------
+        int
+            The grid index reached.
+
+        Raises
+        ------
+        TypeError
+            If the model has no compiled step loop (:attr:`has_step_loop`).
+        """
+        if self._attitude is None:
+            raise TypeError(f"no compiled step loop for {type(self.model).__name__}")
+        m = self.model
+        kind, att = self._attitude
+        return int(ros2_run(kind, att, m.index["beta"].start, int(k), int(k_end), bool(check_first),
+                            np.asarray(rows, np.int64), X, Xs, inverses, ref_state, strain_limit, WG, WGD, UT, K, XT,
+                            m.nc, float(h), float(control_limit), float(actuator_time), float(refresh_pitch),
+                            float(max_pitch), float(max_strain), m.nf, self._residual_args(), sat_steps, max_err,
+                            evaluations, stale, failed, worst))
 
     def evaluate(self, x, u, wg=None, wgd=None):
         """x_dot (B, nx) and the generalised force Q (B, nf + nrb) for a batch of states, as
@@ -130,7 +184,7 @@ class CompiledResidual:
         flight_residual(
             X, U, WG, WGD, up, a["free"], a["eps0"], a["n_rb"], a["elem_length"], a["parent"], a["parent_at_end"],
             self._G[dtype], a["ancestors"], a["st_elem"], a["st_s"], self._series[0], self._series[1], a["columns"],
-            a["base"], a["st_cols"], a["st_ncols"], a["mass_pos"], a["Mb"], a["strip_pos"], a["Ma"], a["K"], a["C"],
+            a["base"], a["mass_pos"], a["Mb"], a["strip_pos"], a["Ma"], a["K"], a["C"],
             a["thrust_row"], a["thrust_input"], a["g"], a["strip_control"], a["b"], a["d"], a["width"], a["cla"],
             a["cm0"], a["cd0"], a["cl_d"], a["cm_d"], a["cd_d"], a["pitch_slope"], a["rho"], a["inflow_b"], a["inflow_c"],
             a["inflow_A_inv"], a["lam_start"], a["fd_step"], xdot, Q)
@@ -211,6 +265,21 @@ def strip_pitch_slope(aero) -> np.ndarray:
         f"{kind.__module__}.{kind.__qualname__}: use residual='numpy' (FlexibleAircraftBase.evaluate) for it")
 
 
+def _step_attitude(model):
+    """(attitude kind, index of the first attitude state) of the compiled step loop, or None for a model whose
+    attitude it does not carry (its own body_rotation, kinematic_rates and pitch)."""
+    from aselib.aircraft.bwb.flight import SymmetricFlexibleAircraft
+    from aselib.aircraft.bwb.whole_aircraft import FlexibleAircraft6DOF
+
+    names = ("body_rotation", "kinematic_rates", "pitch", "kinematic_states", "rigid_components")
+    for known, kind, first in ((SymmetricFlexibleAircraft, _flight_kernels.PITCH_PLANE, "theta"),
+                               (FlexibleAircraft6DOF, _flight_kernels.QUATERNION, "quat")):
+        if all(getattr(type(model), n) is getattr(known, n) for n in names):
+            start = model.index[first]
+            return kind, int(start if isinstance(start, (int, np.integer)) else start.start)
+    return None
+
+
 def _batch(a, shape, dtype):
     """`a` as a C-contiguous array of `shape` and `dtype` (broadcast only when needed: this runs every step)."""
     a = np.asarray(a, dtype=dtype)
@@ -220,7 +289,8 @@ def _batch(a, shape, dtype):
 
 
 def compile_kernels() -> float:
-    """Compile (or load from numba's cache) the flight residual kernel for real and complex states.
+    """Compile (or load from numba's cache) the flight residual kernel for real and complex states and the
+    simulation's step loop.
 
     numba keys its cache by the kernel's own file, not by the kinematics kernel it calls
     (aselib.structures._strain_kernels): the set-up step therefore drops this kernel's cached machine code first
@@ -238,7 +308,7 @@ def compile_kernels() -> float:
     start = time.perf_counter()
     cache = os.path.join(os.path.dirname(sys.modules[flight_residual.__module__].__file__), "__pycache__")
     if not flight_residual.signatures:        # a fresh process: nothing of the kernel loaded yet
-        for path in glob.glob(os.path.join(cache, "_flight_kernels.flight_residual-*")):
+        for path in glob.glob(os.path.join(cache, "_flight_kernels.*.nb[ic]")):
             os.remove(path)
     model = ModelSettings(6096.0, n_inflow=2).build(flight.load_model_data(REPO_ROOT / "data" / "09_bwb_lqr_model.yaml"))
     res = CompiledResidual(model)
@@ -246,9 +316,17 @@ def compile_kernels() -> float:
     res.evaluate(x, np.zeros(model.nu))
     res.evaluate(x + 1e-3, np.zeros(model.nu))                    # non-zero strain rates
     res.evaluate(x + 1e-30j, np.zeros(model.nu))
+    # the step loop, with the argument types simulate passes (zero step matrices: the state stays put)
+    n, na = 1, model.nx + model.nc
+    X = np.concatenate([x, np.zeros(model.nc)])[None]
+    res.run_steps(0, 1, True, np.zeros(n, np.int64), X, np.zeros((n, 2, na)), np.zeros((n, na, na)), X.copy(),
+                  np.full(n, 0.05), np.zeros((n, 2, model.ns)), np.zeros((n, 2, model.ns)), np.zeros((n, model.nu)),
+                  np.zeros((n, model.nc, model.nx)), x[None].copy(), 0.0025, 0.5, 0.02, 0.2, 2.0, 2.0,
+                  np.zeros(n, np.int64), np.zeros(n), np.zeros(n, np.int64), np.zeros(n, bool), np.zeros(n, np.int64),
+                  np.zeros(n, np.int64))
     return time.perf_counter() - start
 
 
 if __name__ == "__main__":
     seconds = compile_kernels()
-    print(f"flight residual kernel ready ({seconds:.1f} s)", file=sys.stderr)
+    print(f"flight residual and step-loop kernels ready ({seconds:.1f} s)", file=sys.stderr)

@@ -122,7 +122,7 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
              actuator_time: float = 0.02, max_pitch: float = np.radians(120.0), max_strain: float = 2.0,
              refresh_pitch: float = np.radians(10.0), refresh_strain: float = 0.05,
              refresh_strain_closed_loop: float = 0.05, on_divergence: str = "raise",
-             progress=None, residual: str = "compiled") -> list[NonlinearResponse]:
+             progress=None, residual: str = "compiled", step_loop: str = "compiled") -> list[NonlinearResponse]:
     """Simulate the GustCase list on the uniform grid t (s) in one batch; returns one NonlinearResponse per case.
 
     Integration: the ROS2 W-method (stiff_integration.ros2_step), two evaluations per step and no iteration, on the
@@ -170,6 +170,10 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
         How the model and its Jacobians are evaluated: by the compiled kernel
         (aselib.aircraft.bwb.compiled.CompiledResidual, the default) or by the model's numpy ``evaluate`` and
         ``jacobians``, the reference (the same equations; the two agree to round-off). Default ``"compiled"``.
+    step_loop : {"compiled", "python"}, optional
+        With the compiled residual, take the steps in the compiled loop (CompiledResidual.run_steps: the same
+        operations as the Python loop, which remains for the numpy residual, for models whose attitude the compiled
+        loop does not carry, and as its reference with "python"). Default ``"compiled"``.
 
     Returns
     -------
@@ -179,7 +183,7 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
     Raises
     ------
     ValueError
-        For an unknown `on_divergence` or `residual`, a non-positive control limit or actuator time, no cases, a
+        For an unknown `on_divergence`, `residual` or `step_loop`, a non-positive control limit or actuator time, no cases, a
         time grid that is not uniform and increasing with at least two times, a linear model of the wrong size, or
         a gust array of the wrong shape.
     aselib.dynamics.divergence.SimulationDiverged
@@ -190,6 +194,8 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
         raise ValueError(f"on_divergence must be 'raise' or 'stop', got {on_divergence!r}")
     if residual not in RESIDUALS:
         raise ValueError(f"residual must be one of {RESIDUALS}, got {residual!r}")
+    if step_loop not in ("compiled", "python"):
+        raise ValueError(f"step_loop must be 'compiled' or 'python', got {step_loop!r}")
     evaluator = CompiledResidual(model) if residual == "compiled" else model
     for nm, v in (("control_limit", control_limit), ("actuator_time", actuator_time)):
         if not (np.isfinite(v) and v > 0):
@@ -263,43 +269,73 @@ def simulate(model: FlexibleAircraftBase, cases, t, control_limit: float = np.ra
         whys[i] = why
         reasons[i] = f"{cases[i].name or f'case {i}'}: diverged at t = {t[k + 1]:.3f} s ({why})"
 
+    def _python_loop():
+        """simulate's step loop in Python (any model, either residual)."""
+        for k in range(nt - 1):
+            rows = np.nonzero(alive)[0]
+            if len(rows) == 0:
+                break
+            _, clipped = command(X[rows], rows)
+            sat_steps[rows] += np.any(clipped, axis=1)
+            pitch_now, pitch_ref = model.pitch(X[rows, :nx]), model.pitch(ref_state[rows, :nx])
+            for j, i in enumerate(rows):                     # recompute the matrix where the aircraft has moved far
+                limit = refresh_strain_closed_loop if np.any(K[i]) else refresh_strain
+                if (abs(pitch_now[j] - pitch_ref[j]) > refresh_pitch
+                        or np.max(np.abs(X[i, ix["q"]] - ref_state[i, ix["q"]])) > limit):
+                    refresh(i, X[i])
+            Xn, err = ros2_step(lambda n, Xb: rhs(n, Xb, rows), k, X[rows], h, inverses[rows])
+            # the surface's travel stops: the linearly implicit step can carry a deflection past the limit when the
+            # command clips between its stages
+            Xn[:, nx:] = np.clip(Xn[:, nx:], -control_limit, control_limit)
+            max_err[rows] = np.maximum(max_err[rows], np.max(np.abs(err), axis=1))
+            finite = np.all(np.isfinite(Xn), axis=1)
+            pitch_dev = model.pitch(np.where(finite[:, None], Xn[:, :nx], XT[rows])) - model.pitch(XT[rows])
+            for j, i in enumerate(rows):
+                x = Xn[j]
+                if not finite[j]:
+                    stop(i, k, "state not finite")
+                elif abs(pitch_dev[j]) > max_pitch:
+                    stop(i, k, f"pitch deviation beyond {np.degrees(max_pitch):.0f} deg")
+                elif np.max(np.abs(x[ix["q"]] - XT[i, ix["q"]])) > max_strain:
+                    worst = int(np.argmax(np.abs(x[ix["q"]] - XT[i, ix["q"]])))
+                    stop(i, k, f"strain deviation beyond {max_strain:g} 1/m (free strain {worst})")
+                else:
+                    X[i] = x
+                    Xs[i, k + 1] = x
+            if progress is not None and (k + 1) % report == 0:
+                progress(k + 1, nt - 1)
+
     Xs = np.zeros((B, nt, na))
     Xs[:, 0] = X0
     X = X0.copy()
     report = max(1, (nt - 1) // 10)
-    for k in range(nt - 1):
-        rows = np.nonzero(alive)[0]
-        if len(rows) == 0:
-            break
-        _, clipped = command(X[rows], rows)
-        sat_steps[rows] += np.any(clipped, axis=1)
-        pitch_now, pitch_ref = model.pitch(X[rows, :nx]), model.pitch(ref_state[rows, :nx])
-        for j, i in enumerate(rows):                     # recompute the matrix where the aircraft has moved far
-            limit = refresh_strain_closed_loop if np.any(K[i]) else refresh_strain
-            if (abs(pitch_now[j] - pitch_ref[j]) > refresh_pitch
-                    or np.max(np.abs(X[i, ix["q"]] - ref_state[i, ix["q"]])) > limit):
+    if step_loop == "compiled" and residual == "compiled" and evaluator.has_step_loop:
+        # the same loop compiled (CompiledResidual.run_steps), back here for refreshes, divergences and progress
+        strain_limit = np.array([refresh_strain_closed_loop if np.any(K[i]) else refresh_strain for i in range(B)])
+        stale, failed, worst = np.zeros(B, bool), np.zeros(B, np.int64), np.zeros(B, np.int64)
+        k, check = 0, True
+        while k < nt - 1:
+            rows = np.nonzero(alive)[0]
+            if len(rows) == 0:
+                break
+            k_end = min(nt - 1, (k // report + 1) * report) if progress is not None else nt - 1
+            k_new = evaluator.run_steps(k, k_end, check, rows, X, Xs, inverses, ref_state, strain_limit, WG, WGD,
+                                        UT, K, XT, h, control_limit, actuator_time, refresh_pitch, max_pitch,
+                                        max_strain, sat_steps, max_err, evaluations, stale, failed, worst)
+            check = not np.any(stale)
+            for i in np.nonzero(stale)[0]:
                 refresh(i, X[i])
-        Xn, err = ros2_step(lambda n, Xb: rhs(n, Xb, rows), k, X[rows], h, inverses[rows])
-        # the surface's travel stops: the linearly implicit step can carry a deflection past the limit when the
-        # command clips between its stages
-        Xn[:, nx:] = np.clip(Xn[:, nx:], -control_limit, control_limit)
-        max_err[rows] = np.maximum(max_err[rows], np.max(np.abs(err), axis=1))
-        finite = np.all(np.isfinite(Xn), axis=1)
-        pitch_dev = model.pitch(np.where(finite[:, None], Xn[:, :nx], XT[rows])) - model.pitch(XT[rows])
-        for j, i in enumerate(rows):
-            x = Xn[j]
-            if not finite[j]:
-                stop(i, k, "state not finite")
-            elif abs(pitch_dev[j]) > max_pitch:
-                stop(i, k, f"pitch deviation beyond {np.degrees(max_pitch):.0f} deg")
-            elif np.max(np.abs(x[ix["q"]] - XT[i, ix["q"]])) > max_strain:
-                worst = int(np.argmax(np.abs(x[ix["q"]] - XT[i, ix["q"]])))
-                stop(i, k, f"strain deviation beyond {max_strain:g} 1/m (free strain {worst})")
-            else:
-                X[i] = x
-                Xs[i, k + 1] = x
-        if progress is not None and (k + 1) % report == 0:
-            progress(k + 1, nt - 1)
+            stale[:] = False
+            for i in np.nonzero(failed)[0]:
+                stop(i, k_new - 1, ("state not finite", f"pitch deviation beyond {np.degrees(max_pitch):.0f} deg",
+                                    f"strain deviation beyond {max_strain:g} 1/m (free strain {worst[i]})")[
+                                        failed[i] - 1])
+            failed[:] = 0
+            if progress is not None and k_new > k and k_new % report == 0:
+                progress(k_new, nt - 1)
+            k = k_new
+    else:
+        _python_loop()
     results = []
     for i, c in enumerate(cases):
         n = stop_at[i] + 1

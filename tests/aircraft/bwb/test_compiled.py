@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from aselib.aircraft.bwb import flight as ff
-from aselib.aircraft.bwb._flight_kernels import flight_residual
+from aselib.aircraft.bwb._flight_kernels import flight_residual, ros2_run
 from aselib.aircraft.bwb.compiled import CompiledResidual, compile_kernels
 from aselib.aircraft.bwb.simulation import GustCase, simulate
 from aselib.aircraft.bwb.whole_aircraft import FlexibleAircraft6DOF
@@ -50,8 +50,10 @@ def test_compiled_residual_matches_numpy_on_random_states(bwb, trim, rates):
     xdot_ref, Q_ref = bwb.evaluate(X, U, wg, wgd)
     # with strain rates both take the strain-rate derivative of the Jacobians by the same central difference
     # (step h |eps_dot| = 1e-6), the reference of J, the kernel of J zeta: its round-off, about 1e-16 / 1e-6 of
-    # the convective terms, is the agreement to expect; without rates the two agree to plain round-off
-    rtol = 1e-8 if rates else 1e-11
+    # the convective terms, is the agreement to expect; without rates the two agree to plain round-off, that of
+    # the mass matrix (assembled in another order: down the member tree) amplified by its condition number
+    # (about 1e7 here) in the accelerations and inflow rates
+    rtol = 1e-8 if rates else 1e-10
     assert_round_off(Q, Q_ref, rtol)
     assert_round_off(xdot, xdot_ref, rtol)
     # one state at a time gives the batch's rows (no coupling between batch members)
@@ -167,6 +169,33 @@ def test_compiled_residual_refuses_strips_it_does_not_implement(flow_normal):
         CompiledResidual(other)
 
 
+def test_the_compiled_step_loop_takes_the_python_loops_steps(bwb, trim):
+    """simulate's compiled step loop against its Python loop, both with the compiled residual: the same refreshes,
+    evaluations and saturation, the states to round-off; a diverging case stops at the same step for the same
+    reason."""
+    lin = bwb.linearize(trim)
+    lqr = ff.strain_lqr(lin, 0.01, 0.1, np.radians(10.0))
+    t = np.arange(0.0, 0.2 + 1e-9, 0.0025)
+    wg, wgd = ff.dryden_gust_inputs(bwb, trim, t, 6.0, 533.4, 9, smoothing_time=0.549 / 110.0)
+    cases = [GustCase(lin, lqr, 3 * wg, 3 * wgd, name="cl"), GustCase(lin, None, wg, wgd, name="ol"),
+             GustCase(lin, None, 20 * wg, 20 * wgd, name="strong")]
+    kw = dict(refresh_strain_closed_loop=0.002, max_strain=0.05, on_divergence="stop")
+    calls = []
+    fast = simulate(bwb, cases, t, progress=lambda k, n: calls.append(k), **kw)
+    ref = simulate(bwb, cases, t, step_loop="python", **kw)
+    assert fast[0].jacobian_refreshes > 1 and fast[0].saturated_fraction > 0
+    assert fast[2].diverged and "strain deviation" in fast[2].diverged
+    assert calls == [8 * (j + 1) for j in range(10)]
+    for a, b in zip(fast, ref):
+        assert (a.jacobian_refreshes, a.info, a.diverged, len(a.t)) == (b.jacobian_refreshes, b.info, b.diverged,
+                                                                       len(b.t))
+        assert a.saturated_fraction == b.saturated_fraction
+        assert_round_off(a.x, b.x, 1e-8)
+        assert a.max_local_error == pytest.approx(b.max_local_error, rel=1e-6)
+    with pytest.raises(ValueError, match="step_loop"):
+        simulate(bwb, cases, t, step_loop="fortran")
+
+
 def test_compiled_residual_needs_an_aircraft_model():
     with pytest.raises(TypeError, match="FlexibleAircraftBase"):
         CompiledResidual(object())
@@ -183,3 +212,8 @@ def test_set_up_compiles_the_real_and_the_complex_flight_kernel(bwb, trim):
     res.evaluate(np.repeat(trim.x[None] + 1e-3, 2, axis=0), trim.u, np.ones(bwb.ns), np.ones(bwb.ns))
     res.jacobians(trim.x, trim.u, gust=False)
     assert len(flight_residual.signatures) == before
+    # and the step loop's one specialisation
+    assert len(ros2_run.signatures) == 1
+    t = np.arange(0.0, 0.01, 0.0025)
+    simulate(bwb, [GustCase(bwb.linearize(trim), None)], t)
+    assert len(ros2_run.signatures) == 1
