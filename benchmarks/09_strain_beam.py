@@ -261,6 +261,8 @@ def quick(seconds: float = 2.0, profile: bool = False):
                                     smoothing_time=0.549 / 110.0)
     case = GustCase(lin, lqr, wg, wgd, name="dryden 110 m/s cl")
     wall, cpu, runs = {}, {}, {}
+    for residual in ("numpy", "compiled"):        # load the kernels (numba's disk cache) before the clock starts
+        simulate(model, [GustCase(lin, lqr)], t[:3], residual=residual)
     for residual in ("numpy", "compiled"):
         prof = cProfile.Profile() if profile and residual == "compiled" else None
         t0, c0 = time.perf_counter(), time.process_time()

@@ -143,10 +143,7 @@ def element_frames(eps, elem_length, parent, parent_at_end, G, series, limit, xi
         _exp_and_tangent(xi[el], elem_length[el], series, limit, E, T, work)
         _mm(H_start[el], E, H_end[el])
         _adjoint(H_start[el], Ad_start[el], False, work[8])
-        _mm(Ad_start[el], T, AdT)
-        for i in range(6):
-            for c in range(4):
-                Z[el, i, c] = elem_length[el] * AdT[i, _STRAIN_ROWS[c]]
+        _strain_columns(Ad_start[el], T, elem_length[el], Z[el])
 
 
 @njit(cache=True)
@@ -156,10 +153,27 @@ def station_frame(xi, s, H_start, Ad_start, series, limit, Hs, O, E, T, AdT, wor
     strain rate of its own element. E, T, AdT and work are scratch as for :func:`element_frames`."""
     _exp_and_tangent(xi, s, series, limit, E, T, work)
     _mm(H_start, E, Hs)
-    _mm(Ad_start, T, AdT)
-    for i in range(6):
-        for c in range(4):
-            O[i, c] = s * AdT[i, _STRAIN_ROWS[c]]
+    _strain_columns(Ad_start, T, s, O)
+
+
+@njit(cache=True)
+def _strain_columns(Ad, T, scale, out):
+    """out (6x4) = scale (Ad T)[:, (0, 3, 4, 5)] for Ad = [[R, P], [0, R]] (an adjoint) and T = [[V, Q], [0, V]] (a
+    left Jacobian): the products of the blocks that are not zero, (R V_0; 0) and (R Q + P V; R V)."""
+    for i in range(3):
+        acc = 0.0 * T[0, 0]
+        for r in range(3):
+            acc += Ad[i, r] * T[r, 0]
+        out[i, 0] = scale * acc
+        out[i + 3, 0] = 0.0 * acc
+        for j in range(3):
+            top = 0.0 * T[0, 0]
+            bottom = 0.0 * T[0, 0]
+            for r in range(3):
+                top += Ad[i, r] * T[r, 3 + j] + Ad[i, 3 + r] * T[3 + r, 3 + j]
+                bottom += Ad[3 + i, 3 + r] * T[3 + r, 3 + j]
+            out[i, 1 + j] = scale * top
+            out[i + 3, 1 + j] = scale * bottom
 
 
 @njit(cache=True)
