@@ -3,8 +3,9 @@
 Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_strain_beam.py [--profile] [--quick]
 
 --quick (under 30 s): only the headline, notebook 09's BWB in one closed-loop Dryden case (110 m/s, the notebook's
-2.5 ms step, its first 2 s) with the compiled residual (aselib.aircraft.bwb.compiled) and with the numpy
-reference, same run; the last line is `BWB one case at 2.5 ms: <number>x real time`.
+2.5 ms step, its first 2 s) with the compiled residual and step loop (aselib.aircraft.bwb.compiled) and with the
+numpy reference (Python step loop), same run, both after the kernels are loaded; the last line is
+`BWB one case at 2.5 ms: <number>x real time`.
 
 Times, on the Patil-Hodges-Cesnik HALE wing (16 m, 16 elements, 64 strains, 6 inflow states per strip):
   * the kinematics (frames and Jacobians at every station): the compiled kernel (aselib.structures._strain_kernels) against

@@ -102,7 +102,7 @@ def _exp_and_tangent(xi, scale, series, limit, H, T, work):
 
 
 @njit(cache=True)
-def _adjoint(H, out, inverse, P):
+def adjoint(H, out, inverse, P):
     """Ad_H = [[R, p^ R], [0, R]] or Ad_{H^-1} = [[R^T, -R^T p^], [0, R^T]] (twists ordered (v, w)); P is a
     3x3 scratch for p^."""
     _hat(H[0, 3], H[1, 3], H[2, 3], P)
@@ -142,7 +142,7 @@ def element_frames(eps, elem_length, parent, parent_at_end, G, series, limit, xi
             _mm(H_start[p], G[el], H_start[el])
         _exp_and_tangent(xi[el], elem_length[el], series, limit, E, T, work)
         _mm(H_start[el], E, H_end[el])
-        _adjoint(H_start[el], Ad_start[el], False, work[8])
+        adjoint(H_start[el], Ad_start[el], False, work[8])
         _strain_columns(Ad_start[el], T, elem_length[el], Z[el])
 
 
@@ -159,7 +159,8 @@ def station_frame(xi, s, H_start, Ad_start, series, limit, Hs, O, E, T, AdT, wor
 @njit(cache=True)
 def _strain_columns(Ad, T, scale, out):
     """out (6x4) = scale (Ad T)[:, (0, 3, 4, 5)] for Ad = [[R, P], [0, R]] (an adjoint) and T = [[V, Q], [0, V]] (a
-    left Jacobian): the products of the blocks that are not zero, (R V_0; 0) and (R Q + P V; R V)."""
+    left Jacobian): the products of the blocks that are not zero, (R V_0; 0) and (R Q + P V; R V), each sum in the
+    order of the full product, so that the columns are those of the full product to the bit."""
     for i in range(3):
         acc = 0.0 * T[0, 0]
         for r in range(3):
@@ -169,8 +170,10 @@ def _strain_columns(Ad, T, scale, out):
         for j in range(3):
             top = 0.0 * T[0, 0]
             bottom = 0.0 * T[0, 0]
+            for r in range(3):          # the terms in the order of the full product (the same round-off)
+                top += Ad[i, r] * T[r, 3 + j]
             for r in range(3):
-                top += Ad[i, r] * T[r, 3 + j] + Ad[i, 3 + r] * T[3 + r, 3 + j]
+                top += Ad[i, 3 + r] * T[3 + r, 3 + j]
                 bottom += Ad[3 + i, 3 + r] * T[3 + r, 3 + j]
             out[i, 1 + j] = scale * top
             out[i + 3, 1 + j] = scale * bottom
@@ -200,7 +203,7 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
     AdT = np.zeros((6, 6), dtype=dt)
     own = np.zeros((6, 4), dtype=dt)
     Hs = np.zeros((4, 4), dtype=dt)
-    work = np.zeros((9, 3, 3), dtype=dt)         # 0-7: _exp_and_tangent, 8: _adjoint
+    work = np.zeros((9, 3, 3), dtype=dt)         # 0-7: _exp_and_tangent, 8: adjoint
     for bi in range(n_batch):
         element_frames(eps[bi], elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start,
                        Z, E, T, AdT, work)
@@ -208,7 +211,7 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
             el, s = st_elem[k], st_s[k]
             station_frame(xi[el], s, H_start[el], Ad_start[el], series, limit, Hs, own, E, T, AdT, work)
             H_out[bi, k] = Hs
-            _adjoint(Hs, Ad, True, work[8])
+            adjoint(Hs, Ad, True, work[8])
             first_base = J_out.shape[3] - base_components.shape[0]
             for r in range(base_components.shape[0]):
                 for i in range(6):
@@ -278,7 +281,7 @@ def station_twists(eps, rates, base_twist, elem_length, parent, parent_at_end, G
                 for c in range(4):
                     acc += O[i, c] * rates[bi, 4 * el + c]
                 V[i] = acc
-            _adjoint(Hs, Ad, True, work[8])
+            adjoint(Hs, Ad, True, work[8])
             for i in range(6):
                 acc = 0.0 * xi[0, 0]
                 for r in range(6):

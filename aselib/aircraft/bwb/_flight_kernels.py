@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from aselib.structures._strain_kernels import _adjoint, ancestor_sums, element_frames, station_frame, station_twists
+from aselib.structures._strain_kernels import adjoint, ancestor_sums, element_frames, station_frame, station_twists
 
 
 @njit(cache=True)
@@ -67,10 +67,9 @@ def _station_twist(Adinv, Vst, O, r, base_vec, out):
 
 
 @njit(cache=True)
-def _to_base(Adinv, Mk, wr, O, el, Sel, Del, OOel, Wel, Wown, MA, Mh, MO, wh):
-    """Add a station's inertia Mk (station frame) and wrench wr to its element's sums in B: Sel += Mb,
-    Del += Mb O, OOel += O^T Mb O, Wel += Ad^-T wr, Wown += O^T Ad^-T wr, with Mb = Ad^-T Mk Ad^-1
-    (Ad^-1 = Adinv). MA, Mh (6x6), MO (6x4), wh (6) are scratch."""
+def _inertia_to_base(Adinv, Mk, O, el, Sel, Del, OOel, MA, Mh, MO):
+    """Add a station's inertia Mk (station frame) to its element's sums in B: Sel += Mb, Del += Mb O,
+    OOel += O^T Mb O, with Mb = Ad^-T Mk Ad^-1 (Ad^-1 = Adinv). MA, Mh (6x6), MO (6x4) are scratch."""
     zero = 0.0 * Adinv[0, 0]
     for a in range(6):
         for j in range(6):
@@ -100,6 +99,13 @@ def _to_base(Adinv, Mk, wr, O, el, Sel, Del, OOel, Wel, Wown, MA, Mh, MO, wh):
             for i in range(6):
                 acc += O[i, c] * MO[i, c2]
             OOel[el, c, c2] += acc
+
+
+@njit(cache=True)
+def _wrench_to_base(Adinv, wr, O, el, Wel, Wown, wh):
+    """Add a station's wrench wr (station frame) to its element's sums in B: Wel += Ad^-T wr,
+    Wown += O^T Ad^-T wr. wh (6) is scratch."""
+    zero = 0.0 * Adinv[0, 0]
     for i in range(6):
         acc = zero
         for a in range(6):
@@ -111,6 +117,80 @@ def _to_base(Adinv, Mk, wr, O, el, Sel, Del, OOel, Wel, Wown, MA, Mh, MO, wh):
         for i in range(6):
             acc += O[i, c] * wh[i]
         Wown[el, c] += acc
+
+
+@njit(cache=True)
+def _mass_matrix(Adinv, O, Z, st_elem, mass_pos, Mb, strip_pos, Ma, ancestors, columns, base, n_rb, Sel, Cel, Del,
+                 OOel, P, MA, Mh, MO, M):
+    """The mass matrix M (nz x nz) of the stations' inertias Mb (mass stations) and Ma (apparent mass of the
+    strips), assembled down the member tree (module docstring); Sel, Cel, Del, OOel, P, MA, Mh, MO are scratch."""
+    n_el = Z.shape[0]
+    nz = M.shape[0]
+    col_base = nz - n_rb
+    zero = 0.0 * Adinv[0, 0, 0]
+    Sel[:] = 0.0
+    Del[:] = 0.0
+    OOel[:] = 0.0
+    for m in range(mass_pos.shape[0]):
+        p = mass_pos[m]
+        _inertia_to_base(Adinv[p], Mb[m], O[p], st_elem[p], Sel, Del, OOel, MA, Mh, MO)
+    for js in range(strip_pos.shape[0]):
+        p = strip_pos[js]
+        _inertia_to_base(Adinv[p], Ma[js], O[p], st_elem[p], Sel, Del, OOel, MA, Mh, MO)
+    # composite inertias of the elements below each element
+    for el in range(n_el):
+        for i in range(6):
+            for j in range(6):
+                acc = zero
+                for e2 in range(n_el):
+                    if ancestors[e2, el]:
+                        acc += Sel[e2, i, j]
+                Cel[el, i, j] = acc
+    M[:] = 0.0
+    for i in range(n_rb):
+        for j in range(n_rb):
+            acc = zero
+            for el in range(n_el):
+                acc += Sel[el, base[i], base[j]]
+            M[col_base + i, col_base + j] = acc
+    for e in range(n_el):
+        # P = C_e Z_e + D_e: the base-frame momentum per unit rate of e's strains, of e and all below it
+        for i in range(6):
+            for c in range(4):
+                acc = Del[e, i, c]
+                for j in range(6):
+                    acc += Cel[e, i, j] * Z[e, j, c]
+                P[i, c] = acc
+        for c in range(4):
+            ce = columns[4 * e + c]
+            if ce < 0:
+                continue
+            # the rows of B
+            for r in range(n_rb):
+                M[col_base + r, ce] = P[base[r], c]
+                M[ce, col_base + r] = P[base[r], c]
+            # the diagonal block Z^T C Z + sum O^T Mb O
+            for c2 in range(4):
+                ce2 = columns[4 * e + c2]
+                if ce2 < 0:
+                    continue
+                acc = OOel[e, c, c2]
+                for i in range(6):
+                    acc += Z[e, i, c] * (P[i, c2] - Del[e, i, c2])
+                M[ce, ce2] = acc
+            # blocks with the elements a above e: Z_a^T P
+            for a_el in range(n_el):
+                if not ancestors[e, a_el]:
+                    continue
+                for ca in range(4):
+                    cola = columns[4 * a_el + ca]
+                    if cola < 0:
+                        continue
+                    acc = zero
+                    for i in range(6):
+                        acc += Z[a_el, i, ca] * P[i, c]
+                    M[cola, ce] = acc
+                    M[ce, cola] = acc
 
 
 @njit(cache=True)
@@ -182,13 +262,18 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
     rl = np.empty(N, dtype=dt)
     col_base = nz - n_rb
     for bi in range(n_batch):
-        # strains, strain rates, zeta = (eps_dot[free], beta)
+        # strains, strain rates, zeta = (eps_dot[free], beta); a batch member with the strains (and the rates) of
+        # the one before it (most columns of a complex-step Jacobian) reuses its frames and mass matrix (and its
+        # strain-rate term): they depend on nothing else
+        same_eps = bi > 0
+        same_zeta = bi > 0
         any_rate = False
         size = 0.0
-        for i in range(n_strain):
-            eps[i] = eps0[i]
         for j in range(nf):
-            eps[free[j]] = x[bi, j]
+            if x[bi, j] != x[bi - 1, j] if bi > 0 else False:
+                same_eps = False
+            if (x[bi, nf + j] != x[bi - 1, nf + j]) if bi > 0 else False:
+                same_zeta = False
             r = x[bi, nf + j]
             zeta[j] = r
             if r != 0:
@@ -197,15 +282,26 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
             if a > size:
                 size = a
         for j in range(n_rb):
+            if (x[bi, 2 * nf + j] != x[bi - 1, 2 * nf + j]) if bi > 0 else False:
+                same_zeta = False
             zeta[nf + j] = x[bi, 2 * nf + j]
-        # element and station frames, the stations' twists eta = Ad^-1 (sum of ancestors' Z r + O r + beta)
-        element_frames(eps, elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start, Z,
-                       Ework, Twork, AdT, work)
-        for p in range(n_st):
-            el = st_elem[p]
-            station_frame(xi[el], st_s[p], H_start[el], Ad_start[el], series, limit, Hs[p], O[p], Ework, Twork,
-                          AdT, work)
-            _adjoint(Hs[p], Adinv[p], True, work[8])
+        same_zeta = same_zeta and same_eps
+        if not same_eps:
+            for i in range(n_strain):
+                eps[i] = eps0[i]
+            for j in range(nf):
+                eps[free[j]] = x[bi, j]
+            # element and station frames
+            element_frames(eps, elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start,
+                           Z, Ework, Twork, AdT, work)
+            for p in range(n_st):
+                el = st_elem[p]
+                station_frame(xi[el], st_s[p], H_start[el], Ad_start[el], series, limit, Hs[p], O[p], Ework, Twork,
+                              AdT, work)
+                adjoint(Hs[p], Adinv[p], True, work[8])
+            _mass_matrix(Adinv, O, Z, st_elem, mass_pos, Mb, strip_pos, Ma, ancestors, columns, base, n_rb, Sel, Cel,
+                         Del, OOel, P, MA, Mh, MO, M)
+        # the stations' twists eta = Ad^-1 (sum of ancestors' Z r + O r + beta)
         _element_rates(Z, zeta, columns, n_el, Zr, r_el)
         ancestor_sums(Zr, ancestors, Vst)
         for i in range(6):
@@ -215,7 +311,9 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
         for p in range(n_st):
             el = st_elem[p]
             _station_twist(Adinv[p], Vst[el], O[p], r_el[el], bvec, eta[p])
-        if any_rate:
+        if same_zeta:
+            pass                    # the strain-rate term of the member before
+        elif any_rate:
             # the reference's step: h |eps_dot| near fd_step, real (a complex step through here stays exact); the
             # central difference of J(eps +- h eps_dot) zeta is that of the station twists at eps +- h eps_dot
             h = fd_step / max(size, 1e-300)
@@ -240,9 +338,6 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
                     bias[p, a] = (T2[0, p, a] - T2[1, p, a]) / (2.0 * h)
         else:
             bias[:] = 0.0
-        Sel[:] = 0.0
-        Del[:] = 0.0
-        OOel[:] = 0.0
         Wel[:] = 0.0
         Wown[:] = 0.0
         gB0, gB1, gB2 = -g * up[bi, 0], -g * up[bi, 1], -g * up[bi, 2]
@@ -273,7 +368,7 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
             wr[5] = mb[5] + (v0 * f1 - v1 * f0) + (w0 * m1 - w1 * m0)
             for a in range(6):
                 wr[a] = -(wr[a] - (Mk[a, 0] * gk0 + Mk[a, 1] * gk1 + Mk[a, 2] * gk2))
-            _to_base(Adinv[p], Mk, wr, O[p], st_elem[p], Sel, Del, OOel, Wel, Wown, MA, Mh, MO, wh)
+            _wrench_to_base(Adinv[p], wr, O[p], st_elem[p], Wel, Wown, wh)
         # strips: loads without the accelerations, apparent mass
         for js in range(ns):
             p = strip_pos[js]
@@ -323,76 +418,30 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
                 for c in range(6):
                     acc += Mk[a, c] * ext[js, c]
                 wr[a] -= acc
-            _to_base(Adinv[p], Mk, wr, O[p], st_elem[p], Sel, Del, OOel, Wel, Wown, MA, Mh, MO, wh)
-        # down the member tree: composite inertias and wrenches of the elements below each element
+            _wrench_to_base(Adinv[p], wr, O[p], st_elem[p], Wel, Wown, wh)
+        # down the member tree: the wrenches of the elements below each element, the generalised forces
         for el in range(n_el):
             for i in range(6):
-                for j in range(6):
-                    acc = zero
-                    for e2 in range(n_el):
-                        if ancestors[e2, el]:
-                            acc += Sel[e2, i, j]
-                    Cel[el, i, j] = acc
                 acc = zero
                 for e2 in range(n_el):
                     if ancestors[e2, el]:
                         acc += Wel[e2, i]
                 Wbelow[el, i] = acc
-        M[:] = 0.0
-        Q[:] = 0.0
         for i in range(n_rb):
-            for j in range(n_rb):
-                acc = zero
-                for el in range(n_el):
-                    acc += Sel[el, base[i], base[j]]
-                M[col_base + i, col_base + j] = acc
             acc = zero
             for el in range(n_el):
                 acc += Wel[el, base[i]]
             Q[col_base + i] = acc
         for e in range(n_el):
-            # P = C_e Z_e + D_e: the base-frame momentum per unit rate of e's strains, of e and all below it
-            for i in range(6):
-                for c in range(4):
-                    acc = Del[e, i, c]
-                    for j in range(6):
-                        acc += Cel[e, i, j] * Z[e, j, c]
-                    P[i, c] = acc
             for c in range(4):
                 ce = columns[4 * e + c]
                 if ce < 0:
                     continue
-                # generalised force of e's strain c: Z_e^T (wrenches below e) + O^T (wrenches on e)
+                # Z_e^T (wrenches below e) + O^T (wrenches on e)
                 acc = Wown[e, c]
                 for i in range(6):
                     acc += Z[e, i, c] * Wbelow[e, i]
-                Q[ce] += acc
-                # the rows of B
-                for r in range(n_rb):
-                    M[col_base + r, ce] = P[base[r], c]
-                    M[ce, col_base + r] = P[base[r], c]
-                # the diagonal block Z^T C Z + sum O^T Mb O
-                for c2 in range(4):
-                    ce2 = columns[4 * e + c2]
-                    if ce2 < 0:
-                        continue
-                    acc = OOel[e, c, c2]
-                    for i in range(6):
-                        acc += Z[e, i, c] * (P[i, c2] - Del[e, i, c2])
-                    M[ce, ce2] = acc
-                # blocks with the elements a above e: Z_a^T P
-                for a_el in range(n_el):
-                    if not ancestors[e, a_el]:
-                        continue
-                    for ca in range(4):
-                        cola = columns[4 * a_el + ca]
-                        if cola < 0:
-                            continue
-                        acc = zero
-                        for i in range(6):
-                            acc += Z[a_el, i, ca] * P[i, c]
-                        M[cola, ce] = acc
-                        M[ce, cola] = acc
+                Q[ce] = acc
         # elastic and structural damping on the strains, thrust along y_B
         for i in range(nf):
             acc = zero

@@ -10,7 +10,10 @@ round-off on random states (real and complex) and on a short closed-loop simulat
 of aselib.aero.strip and the flow-normal strips of aselib.aircraft.bwb.peers (the only two it implements: other
 strips are refused, :func:`strip_pitch_slope`).
 
-Set-up: ``python -m aselib.aircraft.bwb.compiled`` compiles and caches the kernel (``./ase.sh setup`` runs it).
+:meth:`CompiledResidual.run_steps` is aselib.aircraft.bwb.simulation.simulate's ROS2 step loop compiled around the
+same kernel (for the two attitude descriptions of this package), tested against simulate's Python loop.
+
+Set-up: ``python -m aselib.aircraft.bwb.compiled`` compiles and caches the kernels (``./ase.sh setup`` runs it).
 """
 from __future__ import annotations
 
@@ -22,8 +25,7 @@ import time
 import numpy as np
 
 from aselib.aircraft.bwb import flight
-from aselib.aircraft.bwb import _flight_kernels
-from aselib.aircraft.bwb._flight_kernels import flight_residual, ros2_run
+from aselib.aircraft.bwb._flight_kernels import PITCH_PLANE, QUATERNION, flight_residual, ros2_run
 from aselib.aircraft.bwb.flight import FlexibleAircraftBase
 from aselib.structures import strain_beam
 from aselib.structures.strain_beam import COMPLEX_STEP
@@ -272,8 +274,8 @@ def _step_attitude(model):
     from aselib.aircraft.bwb.whole_aircraft import FlexibleAircraft6DOF
 
     names = ("body_rotation", "kinematic_rates", "pitch", "kinematic_states", "rigid_components")
-    for known, kind, first in ((SymmetricFlexibleAircraft, _flight_kernels.PITCH_PLANE, "theta"),
-                               (FlexibleAircraft6DOF, _flight_kernels.QUATERNION, "quat")):
+    for known, kind, first in ((SymmetricFlexibleAircraft, PITCH_PLANE, "theta"),
+                               (FlexibleAircraft6DOF, QUATERNION, "quat")):
         if all(getattr(type(model), n) is getattr(known, n) for n in names):
             start = model.index[first]
             return kind, int(start if isinstance(start, (int, np.integer)) else start.start)

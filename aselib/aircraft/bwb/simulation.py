@@ -8,7 +8,9 @@ trim, recomputed at the current state after large motion.
 Several cases (speeds, open/closed loop, gusts) run in lockstep as one batch: the model evaluates a batch at little
 more than the cost of one state. The model and its Jacobians are evaluated by the compiled kernel of
 aselib.aircraft.bwb.compiled (same equations as the model's numpy evaluate, which stays selectable as the
-reference with residual="numpy"; the two agree to round-off, tests/aircraft/bwb/test_compiled.py).
+reference with residual="numpy"; the two agree to round-off, tests/aircraft/bwb/test_compiled.py), and with the
+compiled residual the steps themselves are taken in a compiled loop (CompiledResidual.run_steps, the same
+operations as the Python loop here, which stays for the numpy residual and as its reference).
 
 Controller: the command u_cmd = u_trim - K (x - x_trim), clipped to +-control_limit about trim, drives each control
 surface (its travel limited to the same +-control_limit) through a first-order servo,
