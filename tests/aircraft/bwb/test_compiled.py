@@ -177,14 +177,15 @@ def test_the_compiled_step_loop_takes_the_python_loops_steps(bwb, trim):
     lqr = ff.strain_lqr(lin, 0.01, 0.1, np.radians(10.0))
     t = np.arange(0.0, 0.2 + 1e-9, 0.0025)
     wg, wgd = ff.dryden_gust_inputs(bwb, trim, t, 6.0, 533.4, 9, smoothing_time=0.549 / 110.0)
-    cases = [GustCase(lin, lqr, 3 * wg, 3 * wgd, name="cl"), GustCase(lin, None, wg, wgd, name="ol"),
+    cases = [GustCase(lin, lqr, wg, wgd, name="cl"), GustCase(lin, None, wg, wgd, name="ol"),
              GustCase(lin, None, 20 * wg, 20 * wgd, name="strong")]
-    kw = dict(refresh_strain_closed_loop=0.002, max_strain=0.05, on_divergence="stop")
+    # limits at which both loops refresh every few steps (a refresh test that differs shows in the counts)
+    kw = dict(refresh_strain_closed_loop=0.002, refresh_strain=0.01, max_strain=0.2, on_divergence="stop")
     calls = []
     fast = simulate(bwb, cases, t, progress=lambda k, n: calls.append(k), **kw)
     ref = simulate(bwb, cases, t, step_loop="python", **kw)
-    assert fast[0].jacobian_refreshes > 1 and fast[0].saturated_fraction > 0
-    assert fast[2].diverged and "strain deviation" in fast[2].diverged
+    assert fast[0].jacobian_refreshes > 1 and fast[1].jacobian_refreshes > 1
+    assert fast[0].diverged is None and fast[2].diverged and "strain deviation" in fast[2].diverged
     assert calls == [8 * (j + 1) for j in range(10)]
     for a, b in zip(fast, ref):
         assert (a.jacobian_refreshes, a.info, a.diverged, len(a.t)) == (b.jacobian_refreshes, b.info, b.diverged,
