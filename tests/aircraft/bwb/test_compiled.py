@@ -197,6 +197,30 @@ def test_the_compiled_step_loop_takes_the_python_loops_steps(bwb, trim):
         simulate(bwb, cases, t, step_loop="fortran")
 
 
+def test_the_compiled_step_loop_of_the_whole_aircraft():
+    """The quaternion attitude of the compiled loop: the whole aircraft's open-loop gust response, compiled loop
+    against the Python loop (both with the compiled residual)."""
+    whole = FlexibleAircraft6DOF.from_yaml(MODEL, 6096.0, n_inflow=2, stiffness_damping=1e-4)
+    tr = whole.trim(100.0)
+    res = CompiledResidual(whole)
+    assert res.has_step_loop
+    lin = ff.LinearModel(*res.jacobians(tr.x, tr.u), tr, dict(whole.index))
+    t = np.arange(0.0, 0.05 + 1e-9, 0.0025)
+    rng = np.random.default_rng(8)
+    wg = 3.0 * rng.normal(size=(len(t), whole.ns))
+    dx0 = np.zeros(whole.nx)
+    dx0[whole.index["beta"]] = [0.0, 0.0, 0.5, 0.05, 0.02, 0.03]            # a roll, pitch and yaw disturbance
+    case = [GustCase(lin, None, wg, None, dx0=dx0, name="whole")]
+    fast = simulate(whole, case, t, refresh_strain=0.002)[0]
+    ref = simulate(whole, case, t, refresh_strain=0.002, step_loop="python")[0]
+    assert fast.jacobian_refreshes == ref.jacobian_refreshes > 0
+    # round-off of the attitude products (kernel sums against numpy's matrix products): about 1e-12 absolute in
+    # the strain rates, 1e-8 of the peak of the smallest of them (1e-4 where the others reach 0.3)
+    assert_round_off(fast.x, ref.x, 1e-7)
+    for key in ref.y:
+        assert np.max(np.abs(fast.y[key] - ref.y[key])) <= 1e-9 * np.max(np.abs(ref.y[key]))
+
+
 def test_compiled_residual_needs_an_aircraft_model():
     with pytest.raises(TypeError, match="FlexibleAircraftBase"):
         CompiledResidual(object())
