@@ -1,11 +1,13 @@
 """The compiled residual (aselib.aircraft.bwb.compiled) against its numpy reference FlexibleAircraftBase.evaluate:
 random states (real and complex), both residual branches (with and without strain rates), the half and the whole
 aircraft, the complex-step Jacobians, and a short closed-loop Dryden simulation run both ways."""
+import copy
+
 import numpy as np
 import pytest
 
 from aselib.aircraft.bwb import flight as ff
-from aselib.aircraft.bwb._flight_kernels import flight_residual
+from aselib.aircraft.bwb._flight_kernels import flight_residual, ros2_run
 from aselib.aircraft.bwb.compiled import CompiledResidual, compile_kernels
 from aselib.aircraft.bwb.simulation import GustCase, simulate
 from aselib.aircraft.bwb.whole_aircraft import FlexibleAircraft6DOF
@@ -48,8 +50,10 @@ def test_compiled_residual_matches_numpy_on_random_states(bwb, trim, rates):
     xdot_ref, Q_ref = bwb.evaluate(X, U, wg, wgd)
     # with strain rates both take the strain-rate derivative of the Jacobians by the same central difference
     # (step h |eps_dot| = 1e-6), the reference of J, the kernel of J zeta: its round-off, about 1e-16 / 1e-6 of
-    # the convective terms, is the agreement to expect; without rates the two agree to plain round-off
-    rtol = 1e-8 if rates else 1e-11
+    # the convective terms, is the agreement to expect; without rates the two agree to plain round-off, that of
+    # the mass matrix (assembled in another order: down the member tree) amplified by its condition number
+    # (about 1e7 here) in the accelerations and inflow rates
+    rtol = 1e-8 if rates else 1e-10
     assert_round_off(Q, Q_ref, rtol)
     assert_round_off(xdot, xdot_ref, rtol)
     # one state at a time gives the batch's rows (no coupling between batch members)
@@ -110,6 +114,113 @@ def test_a_closed_loop_dryden_simulation_agrees_with_the_numpy_residual(bwb, tri
         simulate(bwb, cases, t, residual="fortran")
 
 
+@pytest.fixture(scope="module")
+def flow_normal():
+    """The BWB with AeroBeams.jl's streamwise section (FlowNormalStrips: pitch about the flow-normal axis and the
+    streamwise section's coefficients), as notebook 09 builds it, and its trim."""
+    from aselib.aircraft.bwb.peers import GAP_CASES
+    from aselib.aircraft.bwb.variants import ModelSettings
+
+    model = GAP_CASES["flow_normal"].build(ModelSettings(0.0, n_inflow=3), ff.load_model_data(MODEL))
+    return model, model.trim(120.0)
+
+
+@pytest.mark.parametrize("kind", ["real", "complex"])
+def test_compiled_residual_of_flow_normal_strips(flow_normal, kind):
+    model, tr = flow_normal
+    assert np.max(np.abs(model.aero.pitch_axis_slope)) > 0.5            # swept strips: t = tan(sweep) matters
+    rng = np.random.default_rng(7)
+    X, U, wg, wgd = random_inputs(model, tr.x, tr.u, rng, 5)
+    if kind == "complex":
+        X = X + 1e-3j * rng.normal(size=X.shape)
+    res = CompiledResidual(model)
+    xdot, Q = res.evaluate(X, U, wg, wgd)
+    xdot_ref, Q_ref = model.evaluate(X, U, wg, wgd)
+    for part in (np.real, np.imag) if kind == "complex" else (np.real,):
+        assert_round_off(part(Q), part(Q_ref), 1e-8)
+        assert_round_off(part(xdot), part(xdot_ref), 1e-8)
+    # the comparison sees the flow-normal pitch: without the slope the kernel is far from the reference
+    res._args["pitch_slope"] = np.zeros(model.ns)
+    dropped = res.evaluate(X, U, wg, wgd)[0]
+    scale = np.max(np.abs(xdot_ref), axis=0) + 1e-300
+    assert np.max(np.abs(dropped - xdot_ref) / scale) > 1e-4
+
+
+def test_compiled_jacobians_of_flow_normal_strips(flow_normal):
+    model, tr = flow_normal
+    got = CompiledResidual(model).jacobians(tr.x, tr.u)
+    ref = model.jacobians(tr.x, tr.u)
+    for a, b in zip(got, ref):
+        assert_round_off(a, b, 1e-9)
+
+
+def test_compiled_residual_refuses_strips_it_does_not_implement(flow_normal):
+    from aselib.aircraft.bwb.peers import FlowNormalStrips
+
+    class OtherStrips(FlowNormalStrips):
+        def inflow_forcing(self, u, w, accel_z, accel_wx):
+            return 2.0 * super().inflow_forcing(u, w, accel_z, accel_wx)
+
+    model, _ = flow_normal
+    other = ff.SymmetricFlexibleAircraft(model.beam, model.aero, model.altitude)
+    other.aero = copy.copy(model.aero)
+    other.aero.__class__ = OtherStrips
+    with pytest.raises(NotImplementedError, match="OtherStrips"):
+        CompiledResidual(other)
+
+
+def test_the_compiled_step_loop_takes_the_python_loops_steps(bwb, trim):
+    """simulate's compiled step loop against its Python loop, both with the compiled residual: the same refreshes,
+    evaluations and saturation, the states to round-off; a diverging case stops at the same step for the same
+    reason."""
+    lin = bwb.linearize(trim)
+    lqr = ff.strain_lqr(lin, 0.01, 0.1, np.radians(10.0))
+    t = np.arange(0.0, 0.2 + 1e-9, 0.0025)
+    wg, wgd = ff.dryden_gust_inputs(bwb, trim, t, 6.0, 533.4, 9, smoothing_time=0.549 / 110.0)
+    cases = [GustCase(lin, lqr, wg, wgd, name="cl"), GustCase(lin, None, wg, wgd, name="ol"),
+             GustCase(lin, None, 20 * wg, 20 * wgd, name="strong")]
+    # limits at which both loops refresh every few steps (a refresh test that differs shows in the counts)
+    kw = dict(refresh_strain_closed_loop=0.002, refresh_strain=0.01, max_strain=0.2, on_divergence="stop")
+    calls = []
+    fast = simulate(bwb, cases, t, progress=lambda k, n: calls.append(k), **kw)
+    ref = simulate(bwb, cases, t, step_loop="python", **kw)
+    assert fast[0].jacobian_refreshes > 1 and fast[1].jacobian_refreshes > 1
+    assert fast[0].diverged is None and fast[2].diverged and "strain deviation" in fast[2].diverged
+    assert calls == [8 * (j + 1) for j in range(10)]
+    for a, b in zip(fast, ref):
+        assert (a.jacobian_refreshes, a.info, a.diverged, len(a.t)) == (b.jacobian_refreshes, b.info, b.diverged,
+                                                                       len(b.t))
+        assert a.saturated_fraction == b.saturated_fraction
+        assert_round_off(a.x, b.x, 1e-8)
+        assert a.max_local_error == pytest.approx(b.max_local_error, rel=1e-6)
+    with pytest.raises(ValueError, match="step_loop"):
+        simulate(bwb, cases, t, step_loop="fortran")
+
+
+def test_the_compiled_step_loop_of_the_whole_aircraft():
+    """The quaternion attitude of the compiled loop: the whole aircraft's open-loop gust response, compiled loop
+    against the Python loop (both with the compiled residual)."""
+    whole = FlexibleAircraft6DOF.from_yaml(MODEL, 6096.0, n_inflow=2, stiffness_damping=1e-4)
+    tr = whole.trim(100.0)
+    res = CompiledResidual(whole)
+    assert res.has_step_loop
+    lin = ff.LinearModel(*res.jacobians(tr.x, tr.u), tr, dict(whole.index))
+    t = np.arange(0.0, 0.05 + 1e-9, 0.0025)
+    rng = np.random.default_rng(8)
+    wg = 3.0 * rng.normal(size=(len(t), whole.ns))
+    dx0 = np.zeros(whole.nx)
+    dx0[whole.index["beta"]] = [0.0, 0.0, 0.5, 0.05, 0.02, 0.03]            # a roll, pitch and yaw disturbance
+    case = [GustCase(lin, None, wg, None, dx0=dx0, name="whole")]
+    fast = simulate(whole, case, t, refresh_strain=0.002)[0]
+    ref = simulate(whole, case, t, refresh_strain=0.002, step_loop="python")[0]
+    assert fast.jacobian_refreshes == ref.jacobian_refreshes > 0
+    # round-off of the attitude products (kernel sums against numpy's matrix products): about 1e-12 absolute in
+    # the strain rates, 1e-8 of the peak of the smallest of them (1e-4 where the others reach 0.3)
+    assert_round_off(fast.x, ref.x, 1e-7)
+    for key in ref.y:
+        assert np.max(np.abs(fast.y[key] - ref.y[key])) <= 1e-9 * np.max(np.abs(ref.y[key]))
+
+
 def test_compiled_residual_needs_an_aircraft_model():
     with pytest.raises(TypeError, match="FlexibleAircraftBase"):
         CompiledResidual(object())
@@ -126,3 +237,8 @@ def test_set_up_compiles_the_real_and_the_complex_flight_kernel(bwb, trim):
     res.evaluate(np.repeat(trim.x[None] + 1e-3, 2, axis=0), trim.u, np.ones(bwb.ns), np.ones(bwb.ns))
     res.jacobians(trim.x, trim.u, gust=False)
     assert len(flight_residual.signatures) == before
+    # and the step loop's one specialisation
+    assert len(ros2_run.signatures) == 1
+    t = np.arange(0.0, 0.01, 0.0025)
+    simulate(bwb, [GustCase(bwb.linearize(trim), None)], t)
+    assert len(ros2_run.signatures) == 1
