@@ -102,7 +102,7 @@ from aselib.control import dscaling
 from aselib.control import dynamic_lmi as dl
 from aselib.control import speed_lft
 from aselib.aircraft.hale.data import DESIGN_MASS_CALIBRATION
-from aselib.aircraft.hale.model import build_hale_model, make_hale_aircraft
+from aselib.aircraft.hale.model import HaleModelBuilds, make_hale_aircraft
 from aselib.control.generalized_plant import balancing_scaling
 from aselib.control.lmi import LmiError
 from aselib.datafile import load_parameters
@@ -131,12 +131,10 @@ ac_syn = make_hale_aircraft(n_modes=n_syn)
 ac_sim = make_hale_aircraft(n_modes=n_sim)
 
 
-def synthesis_model(V):
-    return build_hale_model(V, altitude, n_syn, "unified", aircraft=ac_syn, aero="quasi_steady", gust_delay=False)
-
-
-def simulation_model(V):
-    return build_hale_model(V, altitude, n_sim, "unified", aircraft=ac_sim, aero="jones", gust_delay=True)
+# The models per speed, each speed built once (the stability grid and the response cases revisit speeds); every
+# call returns its own copy.
+synthesis_model = HaleModelBuilds(ac_syn, altitude, "unified", aero="quasi_steady", gust_delay=False)
+simulation_model = HaleModelBuilds(ac_sim, altitude, "unified", aero="jones", gust_delay=True)
 
 
 @functools.cache      # the dense stability checks below revisit the same speeds (about 50 ms a plant)

@@ -49,6 +49,7 @@ others:
 """
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
 
@@ -727,6 +728,78 @@ def _assemble_model(ac: HaleAircraft, trim: HaleTrim, integ, Ml, jac: ForceJacob
                                                 "tip_deflection": "m", "elevator": "rad", "aileron": "rad",
                                                 "gust": "m/s"}}
     return HaleModel(sys, trim, ac, variant, aero, integ, Ml, meta)
+
+
+class HaleModelBuilds:
+    """:func:`build_hale_model` memoised per speed, for one aircraft and fixed build options.
+
+    A speed sweep that revisits speeds (a stability grid, then the response cases at some of its speeds) builds
+    each distinct speed once. The builds cannot share state: the aircraft is copied once when the builder is made
+    (a later change to the caller's aircraft does not reach the builds), and each call returns an independent deep
+    copy of the memoised model (its own `aircraft`, arrays and StateSpace), so changing one returned model changes
+    no other and not the memo. Each call's model equals what :func:`build_hale_model` builds at that speed on the
+    aircraft as it was when the builder was made.
+
+    Parameters
+    ----------
+    aircraft : aselib.aircraft.hale.structure.HaleAircraft
+        The aircraft (make_hale_aircraft); its number of modes is the models'.
+    altitude : float, optional
+        Altitude, m; default the data file's cruise altitude.
+    variant : str, optional
+        ``"unified"`` (default), ``"deformed_elastic"`` or ``"rigid_deformed"``.
+    aero : str, optional
+        ``"jones"`` (default) or ``"quasi_steady"``.
+    gust_delay : bool, optional
+        Delay the gust from wing to tail. Default True.
+    fd_scale : float, optional
+        Factor on the finite-difference steps of the force Jacobians. Default 1.
+
+    Attributes
+    ----------
+    builds : int
+        How many models have been built (distinct speeds asked for so far).
+
+    Raises
+    ------
+    TypeError
+        If `aircraft` is not a HaleAircraft.
+    ValueError
+        For an unknown variant or aero model.
+    """
+
+    def __init__(self, aircraft: HaleAircraft, altitude: float | None = None, variant: str = "unified", *,
+                 aero: str = "jones", gust_delay: bool = True, fd_scale: float = 1.0):
+        if not isinstance(aircraft, HaleAircraft):
+            raise TypeError(f"HaleModelBuilds needs a HaleAircraft, got {type(aircraft).__name__}")
+        if variant not in VARIANTS:
+            raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
+        if aero not in AERO_MODELS:
+            raise ValueError(f"aero must be one of {AERO_MODELS}, got {aero!r}")
+        self._aircraft = copy.deepcopy(aircraft)
+        self._options = dict(altitude=altitude, n_modes=self._aircraft.n_modes, variant=variant, aero=aero,
+                             gust_delay=gust_delay, fd_scale=fd_scale)
+        self._models: dict[float, HaleModel] = {}
+        self.builds = 0
+
+    def __call__(self, speed: float) -> HaleModel:
+        """The model at `speed`, built on first request, a fresh copy every time.
+
+        Parameters
+        ----------
+        speed : float
+            True airspeed, m/s.
+
+        Returns
+        -------
+        HaleModel
+            An independent copy of the memoised model at `speed`.
+        """
+        key = float(speed)
+        if key not in self._models:
+            self._models[key] = build_hale_model(key, aircraft=self._aircraft, **self._options)
+            self.builds += 1
+        return copy.deepcopy(self._models[key])
 
 
 def build_hale_variants(speed: float = 80.0, altitude: float | None = None, n_modes: int = 6, *,

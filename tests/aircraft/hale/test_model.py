@@ -349,3 +349,51 @@ def test_the_named_steps_of_the_model_build_compose_to_the_model():
     np.testing.assert_array_equal(fa.longitudinal_mass_matrix(integ, ac.n_modes, "rigid_deformed"), unified[:3, :3])
     jac = fa.force_jacobians(ac, model.trim, integ)
     assert jac.n_elastic == ac.n_modes and jac.wing.shape[0] == 2 + ac.n_modes and jac.tail.shape[0] == 2
+
+
+def _same_model(a, b):
+    """Every number of two HaleModels equal (StateSpace, trim, integrals, mass matrix, metadata, aircraft arrays)."""
+    for name in ("A", "B", "C", "D"):
+        assert np.array_equal(getattr(a.sys, name), getattr(b.sys, name)), name
+    assert a.state_names == b.state_names and a.input_names == b.input_names and a.output_names == b.output_names
+    for name, value in vars(a.trim).items():
+        assert np.array_equal(value, getattr(b.trim, name)), name
+    for name, value in vars(a.integrals).items():
+        assert np.array_equal(value, getattr(b.integrals, name)), name
+    assert np.array_equal(a.mass_matrix, b.mass_matrix)
+    assert a.metadata.keys() == b.metadata.keys()
+    for key, value in a.metadata.items():
+        assert np.array_equal(value, b.metadata[key]) if not isinstance(value, dict) else value == b.metadata[key]
+    assert (a.variant, a.aero) == (b.variant, b.aero)
+    assert np.array_equal(a.aircraft.K, b.aircraft.K) and np.array_equal(a.aircraft.modes.shapes,
+                                                                         b.aircraft.modes.shapes)
+
+
+def test_memoised_builds_equal_fresh_builds_and_share_nothing(ac):
+    builds = fa.HaleModelBuilds(ac, 2000.0, aero="quasi_steady", gust_delay=False)
+    first = builds(np.float64(75.0))
+    _same_model(first, fa.build_hale_model(75.0, 2000.0, 6, aircraft=ac, aero="quasi_steady", gust_delay=False))
+    again = builds(75.0)
+    assert builds.builds == 1                      # the same speed is built once ...
+    assert again is not first and again.sys is not first.sys and again.aircraft is not first.aircraft
+    _same_model(again, first)                      # ... and each call gets an equal, independent copy
+    # mutating one returned model (its matrices, trim, metadata, aircraft) reaches neither the memo nor a copy
+    first.sys.A[:] = 0.0
+    first.trim.xi[:] = 1.0
+    first.metadata["speed"] = -1.0
+    first.aircraft.K[:] = 0.0
+    third = builds(75.0)
+    _same_model(third, again)
+    assert builds.builds == 1
+    # nor does a later change of the caller's aircraft (the builder copied it when made)
+    mutated = fa.make_hale_aircraft(n_modes=6)
+    later = fa.HaleModelBuilds(mutated, 2000.0, aero="quasi_steady", gust_delay=False)
+    mutated.K[:] *= 2.0
+    _same_model(later(75.0), again)
+    other = builds(85.0)
+    assert builds.builds == 2
+    _same_model(other, fa.build_hale_model(85.0, 2000.0, 6, aircraft=ac, aero="quasi_steady", gust_delay=False))
+    with pytest.raises(TypeError, match="HaleAircraft"):
+        fa.HaleModelBuilds(object())
+    with pytest.raises(ValueError, match="aero"):
+        fa.HaleModelBuilds(ac, aero="vlm")
