@@ -1,23 +1,150 @@
-"""Shared fixtures of the test suite."""
+"""Shared fixtures of the test suite.
+
+The full regeneration (every notebook re-executed and compared with the committed figures) and the readers'
+edition built from it are by far the longest part of a session. When the collected tests need them, they start
+in subprocesses as soon as the session is collected, and the tests that use them are run last: the unit tests run
+meanwhile, on the core the regeneration leaves idle (both its workers are busy only part of the time) and instead of
+after it. The `regenerated` and `book_built` fixtures wait for them.
+"""
 from __future__ import annotations
 
 import os
+import pickle
+import signal
 import subprocess
 import sys
+import threading
+import time
 from pathlib import Path
 
 import pytest
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 FIXTURE_NOTEBOOKS = Path(__file__).resolve().parent / "fixtures" / "notebooks"
+REGENERATION_ARGS = ("--force", "-j", "2", "--timeout", "900")
+REGENERATION_TIMEOUT = 3600.0       # s, the whole regeneration and the book
+BOOK_SCRIPT = """import pickle, sys
+from pathlib import Path
+from aselib.pipeline.book import build_book
+built = build_book(figures_dir=Path(sys.argv[1]), out=Path(sys.argv[2]))
+Path(sys.argv[3]).write_bytes(pickle.dumps(built))
+"""
+
+
+def _runner_env() -> dict[str, str]:
+    env = dict(os.environ)
+    env.pop("ASELIB_OUTPUT_DIR", None)
+    return env
 
 
 def run_runner(*args: str, timeout: float = 300, **popen) -> subprocess.CompletedProcess:
     """`python -m aselib.pipeline.reproduce ARGS` in a subprocess, as a user would run it."""
-    env = dict(os.environ)
-    env.pop("ASELIB_OUTPUT_DIR", None)
-    return subprocess.run([sys.executable, "-m", "aselib.pipeline.reproduce", *args], cwd=REPO_ROOT, env=env,
-                          capture_output=True, text=True, timeout=timeout, **popen)
+    return subprocess.run([sys.executable, "-m", "aselib.pipeline.reproduce", *args], cwd=REPO_ROOT,
+                          env=_runner_env(), capture_output=True, text=True, timeout=timeout, **popen)
+
+
+class Regeneration:
+    """Every notebook re-executed into `folder / "out"` by the runner, then the readers' edition built from that run
+    into `folder / "site"` (if asked for and the run succeeded), in subprocesses; `start` returns at once.
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+        An empty folder of the session's temporary space.
+    book : bool
+        Build the readers' edition after the run.
+    """
+
+    def __init__(self, folder: Path, book: bool = True):
+        self.folder = Path(folder)
+        self.book = book
+        self.out = self.folder / "out"
+        self.started = None
+        self.done: subprocess.CompletedProcess | None = None
+        self.book_error: str | None = None
+        self._process: subprocess.Popen | None = None
+        self._thread: threading.Thread | None = None
+
+    def start(self) -> None:
+        self.started = time.monotonic()
+        self._thread = threading.Thread(target=self._run, name="regeneration", daemon=True)
+        self._thread.start()
+
+    def _popen(self, args: list[str], name: str) -> subprocess.CompletedProcess:
+        stdout, stderr = self.folder / f"{name}.stdout", self.folder / f"{name}.stderr"
+        with open(stdout, "w") as out, open(stderr, "w") as err:
+            self._process = subprocess.Popen(args, cwd=REPO_ROOT, env=_runner_env(), stdout=out, stderr=err,
+                                             text=True, start_new_session=True)
+            code = self._process.wait()
+        return subprocess.CompletedProcess(args, code, stdout.read_text(), stderr.read_text())
+
+    def _run(self) -> None:
+        try:
+            self.done = self._popen([sys.executable, "-m", "aselib.pipeline.reproduce", *REGENERATION_ARGS,
+                                     "--out", str(self.out)], "regeneration")
+            if not self.book:
+                self.book_error = "the book was not asked for when the session started"
+            elif self.done.returncode == 0:
+                built = self._popen([sys.executable, "-c", BOOK_SCRIPT, str(self.out), str(self.folder / "site"),
+                                     str(self.folder / "book.pickle")], "book")
+                if built.returncode != 0:
+                    self.book_error = f"the book build failed (exit {built.returncode}):\n{built.stderr[-4000:]}"
+            else:
+                self.book_error = "the regeneration failed, so the book was not built"
+        except BaseException as exc:   # reported by the fixtures that wait for it
+            self.book_error = self.book_error or f"{type(exc).__name__}: {exc}"
+            if self.done is None:
+                self.done = subprocess.CompletedProcess([], -1, "", f"the regeneration did not run: {exc!r}")
+
+    def wait(self) -> None:
+        if self._thread is None:
+            self.start()
+        self._thread.join(max(0.0, REGENERATION_TIMEOUT - (time.monotonic() - self.started)))
+        if self._thread.is_alive():
+            self.stop()
+            pytest.fail(f"the regeneration and book build took more than {REGENERATION_TIMEOUT:.0f} s")
+
+    def stop(self) -> None:
+        """Interrupt whatever still runs (the runner then stops its kernels and keeps no staging)."""
+        process = self._process
+        if process is not None and process.poll() is None:
+            process.send_signal(signal.SIGINT)
+            try:
+                process.wait(60)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+        if self._thread is not None:
+            self._thread.join(5)
+
+
+def _needs_regeneration(item) -> bool:
+    return "regenerated" in getattr(item, "fixturenames", ())
+
+
+def _needs_book(item) -> bool:
+    return "book_built" in getattr(item, "fixturenames", ())
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(config, items):
+    # The tests that wait for the regeneration last (a stable sort: each group keeps its order).
+    items.sort(key=_needs_regeneration)
+
+
+def pytest_collection_finish(session):
+    config = session.config
+    if config.option.collectonly or hasattr(config, "workerinput"):
+        return          # nothing runs, or a pytest-xdist worker (the fixture starts its own when it needs one)
+    if any(_needs_regeneration(item) for item in session.items):
+        config._aselib_regeneration = Regeneration(config._tmp_path_factory.mktemp("regenerated"),
+                                                   book=any(_needs_book(item) for item in session.items))
+        config._aselib_regeneration.start()
+
+
+def pytest_sessionfinish(session):
+    background = getattr(session.config, "_aselib_regeneration", None)
+    if background is not None:
+        background.stop()
 
 
 @pytest.fixture
@@ -26,10 +153,26 @@ def fixture_notebooks() -> Path:
 
 
 @pytest.fixture(scope="session")
-def regenerated(tmp_path_factory) -> tuple[Path, subprocess.CompletedProcess]:
+def _regeneration(request, tmp_path_factory) -> Regeneration:
+    background = getattr(request.config, "_aselib_regeneration", None)
+    if background is None:
+        background = request.config._aselib_regeneration = Regeneration(tmp_path_factory.mktemp("regenerated"))
+    background.wait()
+    return background
+
+
+@pytest.fixture(scope="session")
+def regenerated(_regeneration) -> tuple[Path, subprocess.CompletedProcess]:
     """Every notebook re-executed once per session into a temporary folder (the comparison with the committed
     figures and the readers' edition's browser test both use it); its executed notebooks are in build/executed/."""
-    out = tmp_path_factory.mktemp("regenerated")
-    done = run_runner("--force", "--out", str(out), "-j", "2", "--timeout", "900", timeout=3600)
-    print(done.stdout)
-    return out, done
+    print(_regeneration.done.stdout)
+    return _regeneration.out, _regeneration.done
+
+
+@pytest.fixture(scope="session")
+def book_built(_regeneration, regenerated):
+    """The readers' edition built from the session's regeneration (aselib.pipeline.book.Book)."""
+    out, done = regenerated
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert _regeneration.book_error is None, _regeneration.book_error
+    return pickle.loads((_regeneration.folder / "book.pickle").read_bytes())

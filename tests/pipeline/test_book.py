@@ -24,7 +24,7 @@ import pytest
 
 from playwright.sync_api import sync_playwright
 
-from aselib.pipeline.book import COMPARISON_CLASS, build_book
+from aselib.pipeline.book import COMPARISON_CLASS
 from aselib.pipeline.discovery import discover
 
 from conftest import REPO_ROOT
@@ -47,13 +47,11 @@ class _Quiet(http.server.SimpleHTTPRequestHandler):
 
 
 @pytest.fixture(scope="session")
-def book(regenerated, tmp_path_factory):
-    out, done = regenerated
-    assert done.returncode == 0, done.stdout + done.stderr
-    site = tmp_path_factory.mktemp("book") / "site"
-    built = build_book(figures_dir=out, out=site)
-    print(f"book built in {built.seconds:.1f} s, {built.warnings} Sphinx warnings")
-    return built, out
+def book(book_built, regenerated):
+    # built by aselib.pipeline.book.build_book in a subprocess right after the regeneration (tests/conftest.py)
+    out, _ = regenerated
+    print(f"book built in {book_built.seconds:.1f} s, {book_built.warnings} Sphinx warnings")
+    return book_built, out
 
 
 @pytest.fixture(scope="session")
