@@ -30,11 +30,21 @@ def no_debris(out: Path) -> bool:
     return not (out / ".staging").exists() and not (out / ".trash").exists()
 
 
-@pytest.fixture
-def populated(tmp_path) -> Path:
-    out = tmp_path / "out"
+@pytest.fixture(scope="module")
+def first_run(tmp_path_factory) -> Path:
+    """One run of the fixture notebooks (one worker) into a folder of this module's own; never written to again."""
+    out = tmp_path_factory.mktemp("first-run") / "out"
     done = run_runner(*NB, "--out", str(out), "-j", "1")
     assert done.returncode == 0, done.stderr
+    return out
+
+
+@pytest.fixture
+def populated(first_run, tmp_path) -> Path:
+    """An output folder with current outputs of the fixture notebooks: a copy of `first_run` (its freshness records
+    are file digests, so a copy elsewhere is as current as the folder it was run into)."""
+    out = tmp_path / "out"
+    shutil.copytree(first_run, out, symlinks=True)
     return out
 
 
@@ -198,11 +208,11 @@ def test_killed_worker_leaves_previous_outputs(populated, tmp_path):
     assert snapshot(populated / "01_tiny") == before and no_debris(populated)
 
 
-def test_two_runs_give_identical_files(tmp_path):
-    first, second = tmp_path / "a", tmp_path / "b"
-    for out in (first, second):
-        assert run_runner(*NB, "--out", str(out), "-j", "2").returncode == 0
-    a, b = snapshot(first), snapshot(second)
+def test_two_runs_give_identical_files(first_run, tmp_path):
+    # the module's first run had one worker, this one two: the files may depend on neither
+    second = tmp_path / "b"
+    assert run_runner(*NB, "--out", str(second), "-j", "2").returncode == 0
+    a, b = snapshot(first_run), snapshot(second)
     a.pop(".lock"), b.pop(".lock")
     assert a.keys() == b.keys() and "01_tiny/curve.png" in a
     for name in a:  # tables, results.json, arrays and PNG pixels: byte for byte
