@@ -593,7 +593,13 @@ def recovery_case(case):
 
 recovery_cases = [(speed, eps, name, pitch0) for _, speed, eps in RECOVERY_CASES for name in CONTROLLER
                   for pitch0 in theta0_sweep]
-recovered = dict(zip(recovery_cases, map_cases(recovery_case, recovery_cases)))
+# The runs from theta0 above (slides 93-95) are cases of this table with the same arguments: reused, not run again.
+earlier = {(10.8, 1.0, "open loop", theta0): ol, (10.8, 1.0, "LPV", theta0): cl,
+           **{(speed, 0.5, name, theta0): sim for (speed, name), sim in sims.items()}}
+recovered = {case: (final_pitch_amplitude_deg(sim), oscillation_persists(sim)) for case, sim in earlier.items()
+             if case in recovery_cases}
+fresh_cases = [case for case in recovery_cases if case not in recovered]
+recovered.update(zip(fresh_cases, map_cases(recovery_case, fresh_cases)))
 for tag, speed, eps in RECOVERY_CASES:
     for name in CONTROLLER:
         amplitudes = [recovered[(speed, eps, name, p)][0] for p in theta0_sweep]
