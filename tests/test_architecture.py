@@ -9,6 +9,7 @@ offending import.
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 import pytest
@@ -21,6 +22,16 @@ GENERAL = ("dynamics", "structures", "aero", "control")
 SHARED_AIRCRAFT_MODULES: frozenset[str] = frozenset()
 
 
+@functools.cache
+def _parsed_text(text: str, filename: str) -> ast.AST:
+    return ast.parse(text, filename=filename)
+
+
+def parse(path: Path) -> ast.AST:
+    """The syntax tree of a file, parsed once per session for a given content (the rules below only read it)."""
+    return _parsed_text(path.read_text(), str(path))
+
+
 def module_name(path: Path) -> str:
     parts = path.relative_to(REPO_ROOT).with_suffix("").parts
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
@@ -28,7 +39,7 @@ def module_name(path: Path) -> str:
 
 def imports_of(path: Path) -> list[tuple[str, list[str], int]]:
     """(imported module, imported names, line) for every import in a file, relative imports resolved."""
-    tree = ast.parse(path.read_text(), filename=str(path))
+    tree = parse(path)
     here = module_name(path).split(".")
     package = here if path.name == "__init__.py" else here[:-1]
     found = []
@@ -151,7 +162,7 @@ def _defined_private_names(tree: ast.AST) -> tuple[set[str], set[str]]:
 
 def _bindings(path: Path) -> dict[str, str]:
     """Names a file binds to aselib modules or objects by import -> the dotted name imported."""
-    tree = ast.parse(path.read_text(), filename=str(path))
+    tree = parse(path)
     here = module_name(path).split(".")
     package = here if path.name == "__init__.py" else here[:-1]
     bound = {}
@@ -179,7 +190,7 @@ def private_accesses(path: Path, owners: dict[str, set[str]]) -> list[str]:
     ``model._check(...)`` on another module's class. A private module of the file's own package may be used.
     (Without a type the reader cannot tell ``other._x`` from an access to the file's own ``_x`` when both modules
     define that name.)"""
-    tree = ast.parse(path.read_text(), filename=str(path))
+    tree = parse(path)
     here = module_name(path)
     imported = _bindings(path)
     bad = []
@@ -225,7 +236,7 @@ def _private_name_owners() -> dict[str, set[str]]:
     """Private names defined in aselib modules (top level or class member) -> the modules defining each."""
     owners: dict[str, set[str]] = {}
     for name, path in MODULES.items():
-        top, members = _defined_private_names(ast.parse(path.read_text(), filename=str(path)))
+        top, members = _defined_private_names(parse(path))
         for n in top | members:
             owners.setdefault(n, set()).add(name)
     return owners
