@@ -34,10 +34,12 @@ def make(folder, scale=1.0, colour="C0", value=1.0, cell=0.5):
         del os.environ["ASELIB_OUTPUT_DIR"]
 
 
-@pytest.fixture
-def reference(tmp_path):
-    make(tmp_path / "ref")
-    return tmp_path / "ref"
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The outputs every test compares against: made once, only read (a test that edits copies it first)."""
+    folder = tmp_path_factory.mktemp("reference") / "ref"
+    make(folder)
+    return folder
 
 
 def test_identical_outputs_compare_equal(tmp_path, reference):
