@@ -28,8 +28,10 @@ from aselib.pipeline.freshness import install_recorder, recorder
 
 SCHEDULER_ENV = "ASELIB_DASK_SCHEDULER"
 WORKERS_ENV = "ASELIB_SWEEP_WORKERS"
+# BLAS/OpenMP/numba, and rayon's pool: Clarabel starts one rayon thread per core on its first solve without it
+# (measured idle on a 30-state LMI: the same CPU time either way; limited like the others all the same)
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS",
-                    "VECLIB_MAXIMUM_THREADS")
+                    "VECLIB_MAXIMUM_THREADS", "RAYON_NUM_THREADS")
 
 
 class SweepError(RuntimeError):
