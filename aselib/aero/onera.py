@@ -229,7 +229,7 @@ class OneraCoefficients:
         """
         d = float(deficit)
         capped = abs(d) > self.deficit_cap
-        d = float(np.clip(d, -self.deficit_cap, self.deficit_cap))
+        d = min(max(d, -self.deficit_cap), self.deficit_cap)     # a float: min/max, not np.clip (same value)
         a = self.a0 + self.a2 * d * d
         sqrt_r = self.r0 + self.r2 * d * d
         r = sqrt_r * sqrt_r

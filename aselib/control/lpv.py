@@ -18,7 +18,7 @@ would be needed in practice).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import control
@@ -175,6 +175,8 @@ class LpvDesign:
     solution: LmiSolution
     plant: Callable
     n_lmis: int
+    # gains already computed, by (speed, eps): a constant-speed simulation asks for the same one at every step
+    _gains: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def _basis(self, speed, eps):
         centre = 0.5 * (self.speeds.min() + self.speeds.max())
@@ -224,6 +226,9 @@ class LpvDesign:
     def gain(self, speed: float, eps: float) -> np.ndarray:
         """K(U, eps) in physical units: beta (rad) = K x (1 x n).
 
+        The gain of a (speed, eps) asked for before is reused (the same numbers: a constant-speed closed loop asks
+        at every right-hand-side evaluation); each call returns its own copy.
+
         Parameters
         ----------
         speed : float
@@ -241,8 +246,14 @@ class LpvDesign:
         ValueError
             If speed or eps is outside its range.
         """
-        _check_box(speed, eps)
-        return self.scaling.gain_to_physical(self.scaled_gain(speed, eps))
+        key = (float(speed), float(eps))
+        known = self._gains.get(key)
+        if known is None:
+            _check_box(speed, eps)
+            if len(self._gains) >= _GAIN_MEMO:
+                self._gains.clear()
+            known = self._gains[key] = self.scaling.gain_to_physical(self.scaled_gain(speed, eps))
+        return known.copy()
 
     def closed_loop(self, speed: float, eps: float, gain_scaled: np.ndarray | None = None) -> control.StateSpace:
         """The frozen closed loop (in scaled variables) from d to z = [x; w_u u] of the physical states.
@@ -267,6 +278,9 @@ class LpvDesign:
         n = a.shape[0]
         c = np.vstack([self.scaling.performance_output(), self.input_weight * self.scaling.input_scale * k])
         return control.ss(a + b @ k, self.scaling.disturbance_input(), c, np.zeros((n + 1, n)))
+
+
+_GAIN_MEMO = 4096    # gains kept per design (a speed ramp asks at every step: the memo is emptied when full)
 
 
 def _check_box(speed, eps):

@@ -139,3 +139,19 @@ def test_bad_scheduling_parameters_raise(design, plant):
         lpv.synthesize_lpv_h2(plant, [10.0, 12.0], [1.0, 0.0], rate_bound=1.0, scaling=SCALING)
     with pytest.raises(ValueError, match="rate bound"):
         lpv.synthesize_lpv_h2(plant, [10.0, 12.0], [1.0], rate_bound=-1.0, scaling=SCALING)
+
+
+def test_a_gain_asked_for_again_is_the_same_and_its_own_copy(design):
+    fresh = design.scaling.gain_to_physical(design.scaled_gain(12.3, 0.7))
+    first = design.gain(12.3, 0.7)
+    again = design.gain(np.float64(12.3), 0.7)
+    assert np.array_equal(first, fresh) and np.array_equal(again, fresh)
+    first[:] = 0.0                                   # a caller's change reaches no later call
+    assert np.array_equal(design.gain(12.3, 0.7), fresh)
+    assert not np.array_equal(design.gain(12.4, 0.7), fresh)
+    with pytest.raises(ValueError, match="speed"):
+        design.gain(float("nan"), 0.7)
+    for k in range(lpv._GAIN_MEMO + 5):             # a long ramp empties the memo instead of growing it
+        design.gain(10.0 + 1e-4 * k, 0.7)
+    assert len(design._gains) <= lpv._GAIN_MEMO
+    assert np.array_equal(design.gain(12.3, 0.7), fresh)

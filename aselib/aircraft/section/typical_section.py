@@ -750,7 +750,8 @@ class SectionDynamics:
         def command(t, x, u):
             if controller is None:
                 return 0.0
-            return float(np.clip(controller(t, x, u, eps), -flap_limit, flap_limit))
+            # min/max: np.clip on one number costs ~1 us a call, 13 % of notebook 07 (the same value)
+            return float(min(max(controller(t, x, u, eps), -flap_limit), flap_limit))
 
         def f(t, x):
             u = speed_of(t)
