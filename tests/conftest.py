@@ -64,6 +64,7 @@ class Regeneration:
         self.book_error: str | None = None
         self._process: subprocess.Popen | None = None
         self._thread: threading.Thread | None = None
+        self._stopping = threading.Event()
 
     def start(self) -> None:
         self.started = time.monotonic()
@@ -82,7 +83,9 @@ class Regeneration:
         try:
             self.done = self._popen([sys.executable, "-m", "aselib.pipeline.reproduce", *REGENERATION_ARGS,
                                      "--out", str(self.out)], "regeneration")
-            if not self.book:
+            if self._stopping.is_set():
+                self.book_error = "stopped before the book was built"
+            elif not self.book:
                 self.book_error = "the book was not asked for when the session started"
             elif self.done.returncode == 0:
                 built = self._popen([sys.executable, "-c", BOOK_SCRIPT, str(self.out), str(self.folder / "site"),
@@ -106,6 +109,7 @@ class Regeneration:
 
     def stop(self) -> None:
         """Interrupt whatever still runs (the runner then stops its kernels and keeps no staging)."""
+        self._stopping.set()
         process = self._process
         if process is not None and process.poll() is None:
             process.send_signal(signal.SIGINT)
