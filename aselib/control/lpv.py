@@ -18,7 +18,7 @@ would be needed in practice).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import control
@@ -175,8 +175,10 @@ class LpvDesign:
     solution: LmiSolution
     plant: Callable
     n_lmis: int
-    # gains already computed, by (speed, eps): a constant-speed simulation asks for the same one at every step
-    _gains: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        # gains already computed, by (speed, eps): a constant-speed simulation asks for the same one at every step
+        self._gains: dict[tuple[float, float], np.ndarray] = {}
 
     def _basis(self, speed, eps):
         centre = 0.5 * (self.speeds.min() + self.speeds.max())
