@@ -64,6 +64,18 @@ lumped_masses:
   - {name: wing node 6, member: wing, node: 6, mass: 2.0}
   - {name: wing node 7, member: wing, node: 7, mass: 2.0}
   - {name: wing node 8, member: wing, node: 8, mass: 2.0}
+strip_section:
+  value: flow_normal
+  source: 'the section of a swept member as both published codes of this aircraft formulate it: AeroBeams.jl
+    (L. G. P. dos Santos, open Julia code, src/Aerodynamics.jl and src/AeroProperties.jl, the versions whose
+    documented BWB flutter example docs/src/literate/BWBflutter.md finds 132.5 m/s at sea level) resolves each
+    strip in a basis W, the beam basis yawed by the sweep, so the section pitches about the axis normal to the flight
+    direction and its cm0, elevon and cd0 multiply the streamwise section''s 1/2 rho U^2 c cos^2(sweep); UM/NAST
+    (2024 version, trim table shipped with AeroBeams.jl, test/referenceData/BWB/trimAoA.txt and trimDelta.txt)
+    trims this aircraft as that formulation does (notebook 09, table peers_trim: within 0.03 deg of angle of
+    attack and 0.2 deg of elevon at 80-160 m/s, the beam-normal section 0.15-0.4 deg and 1.1 deg off)'
+  note: 'aselib.aero.strip.FlowNormalStrips; "beam_normal" (the section normal to the reference line pitching about
+    it, the thesis''s w frame, sec. 2.1.1) is notebook 09''s comparison case (variants change "beam_normal")'
 aero:
   - member: body
     chord: {value: [1.38557, 0.54864], unit: m, source: 'root to body/wing junction, linear (Su & Cesnik 2010)'}

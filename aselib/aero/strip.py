@@ -33,6 +33,9 @@ from aselib.structures.strain_beam import COMPLEX_STEP, Kinematics, Loads, Strai
 SURFACE_KEYS = ("member", "chord", "chord_direction", "ref_axis", "lift_slope", "cm0", "cd0", "flap", "note",
                 "source")
 CHORD_DIRECTIONS = ("normal", "streamwise")
+#: the section formulations of a model file's ``strip_section``: "beam_normal" (StripAerodynamics: the section
+#: normal to the reference line pitches about it) or "flow_normal" (FlowNormalStrips: AeroBeams.jl's and UM/NAST's)
+STRIP_SECTIONS = ("beam_normal", "flow_normal")
 FORWARD = np.array([0.0, 1.0, 0.0])      # the base frame's forward axis (data-file convention: y forward, flow along -y)
 FLAP_KEYS = ("name", "span", "cl_delta", "cm_delta", "cd_delta", "note", "source")
 
@@ -371,13 +374,149 @@ class StripAerodynamics:
         return out
 
 
+class FlowNormalStrips(StripAerodynamics):
+    """Strips whose section pitches about the axis normal to the flight direction (AeroBeams.jl's basis W).
+
+    AeroBeams.jl (L. G. P. dos Santos, open Julia code; src/Aerodynamics.jl and src/AeroProperties.jl of the
+    versions whose documented BWB flutter example finds 132.5 m/s) resolves the relative wind and the angular
+    velocity of each element in a basis W, the beam basis yawed by the sweep Lambda, so W_x is normal to the flight
+    direction; the section's pitch rate is Omega_a = W_x . omega, its moment acts about W_x, and its loads per unit
+    beam length are 1/2 rho U^2 c cos^2(Lambda) [c_t, c_n, c c_m] with c the streamwise chord. With the same
+    streamwise chord our strips (:class:`~aselib.aero.strip.StripAerodynamics`, section normal to the beam)
+    have the same lift, apparent mass and reduced-time scale; they differ in:
+
+    * `kinematics`: the pitch rate is the component along the beam, w_x, instead of
+      W_x . omega / cos(Lambda) = w_x + t w_y (t = tan(Lambda) signed, w_y the bending-slope rate), so a swept
+      member's bending rate does not pitch our section; and the section moment acts about w_x instead of
+      W_x (the moment (m_x, t m_x, 0) in the section frame, so that its work with w_x + t w_y is unchanged).
+      Here every pitch-rate term (the 3/4-chord upwash, the apparent mass, the moment terms, the inflow
+      forcing) uses w_x + t w_y; a flight model reads t from `pitch_axis_slope` and passes the acceleration
+      a_wx + t a_wy to :meth:`inflow_forcing` (the BWB's, aselib.aircraft.bwb.flight, does);
+    * `coefficients`: cm0, the control-surface coefficients and cd0 multiply the streamwise section's
+      1/2 rho U^2 c cos^2(Lambda) (moment about W_x) in AeroBeams.jl, ours the normal section's
+      1/2 rho (U cos Lambda)^2 (c cos Lambda): here they are divided by cos(Lambda) to match (the moment
+      coefficients' projection on w_x included).
+
+    Parameters
+    ----------
+    beam : aselib.structures.strain_beam.StrainBeam
+        The structure.
+    surfaces : sequence of dict
+        As for :class:`~aselib.aero.strip.StripAerodynamics` (the chord read "streamwise" is the case of the
+        peers).
+    n_inflow : int, optional
+        Peters inflow states per strip. Default 6.
+    kinematics : bool, optional
+        Pitch about the flow-normal axis. Default True.
+    coefficients : bool, optional
+        Section coefficients of the streamwise section. Default True.
+
+    Raises
+    ------
+    ValueError
+        As :class:`~aselib.aero.strip.StripAerodynamics`, or if neither change is asked for.
+    """
+
+    def __init__(self, beam, surfaces, n_inflow: int = 6, kinematics: bool = True, coefficients: bool = True):
+        if not (kinematics or coefficients):
+            raise ValueError("FlowNormalStrips needs kinematics or coefficients (otherwise use StripAerodynamics)")
+        super().__init__(beam, surfaces, n_inflow=n_inflow)
+        H = beam.kinematics(beam.eps0, stations=self.stations).H
+        wx, wy = H[:, :3, 0], H[:, :3, 1]
+        # the in-plane axis normal to the flight direction, with the sense of the beam axis
+        normal = wx - np.outer(wx @ FORWARD, FORWARD)
+        normal /= np.linalg.norm(normal, axis=1)[:, None]
+        cos_sweep = np.einsum("ka,ka->k", normal, wx)
+        self.pitch_axis_slope = (np.einsum("ka,ka->k", normal, wy) / cos_sweep) if kinematics else np.zeros(
+            self.n_strips)
+        self.kinematics, self.coefficients = bool(kinematics), bool(coefficients)
+        if coefficients:
+            # only where the chord was read streamwise (cos_sweep < 1): there the section is the streamwise one
+            scale = np.where(self.cos_sweep < 1.0, 1.0 / self.cos_sweep, 1.0)
+            self.cm0, self.cd0 = self.cm0 * scale, self.cd0 * scale
+            self.cl_d, self.cm_d, self.cd_d = self.cl_d * scale, self.cm_d * scale, self.cd_d * scale
+
+    def _projection(self) -> np.ndarray:
+        """P (n_strips, 6, 6): body twist (v, w) -> (v, w with w_x replaced by w_x + t w_y)."""
+        P = np.broadcast_to(np.eye(6), (self.n_strips, 6, 6)).copy()
+        P[:, 3, 4] = self.pitch_axis_slope
+        return P
+
+    def apparent_mass(self, rho: float) -> np.ndarray:
+        """Apparent-mass matrices P^T M_a P on the body twist of each strip (pitch about the flow-normal axis).
+
+        Parameters
+        ----------
+        rho : float
+            Air density, kg/m^3.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_strips, 6, 6)
+            The matrices of :meth:`StripAerodynamics.apparent_mass` in the coordinates (v, w_x + t w_y).
+        """
+        P = self._projection()
+        return np.swapaxes(P, -1, -2) @ super().apparent_mass(rho) @ P
+
+    def _pitch(self, w):
+        w = np.array(w, dtype=np.result_type(w, float))
+        w[..., 0] = w[..., 0] + self.pitch_axis_slope * w[..., 1]
+        return w
+
+    def strip_wrench(self, rho: float, u, w, lam, delta):
+        """Section-frame wrench per strip with the pitch rate and moment about the flow-normal axis.
+
+        Parameters
+        ----------
+        rho : float
+            Air density, kg/m^3.
+        u, w : numpy.ndarray, shape (..., n_strips, 3)
+            Relative velocity and angular velocity of the section, section frame.
+        lam : numpy.ndarray, shape (..., n_strips, N)
+            Inflow states, m/s.
+        delta : numpy.ndarray, shape (..., n_strips)
+            Control deflection per strip, rad.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., n_strips, 6)
+            Force and moment per strip in the section frame; the moment is (m_x, t m_x, 0).
+        """
+        W = super().strip_wrench(rho, u, self._pitch(w), lam, delta)
+        W[..., 4] = self.pitch_axis_slope * W[..., 3]
+        return W
+
+    def inflow_forcing(self, u, w, accel_z, accel_wx):
+        """Inflow forcing with the pitch rate and acceleration about the flow-normal axis.
+
+        Parameters
+        ----------
+        u, w : numpy.ndarray, shape (..., n_strips, 3)
+            Relative velocity and angular velocity of the section, section frame.
+        accel_z, accel_wx : numpy.ndarray, shape (..., n_strips)
+            Normal acceleration and the pitch acceleration about the flow-normal axis, a_wx + t a_wy (what the
+            flight model passes for these strips).
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., n_strips)
+            -a_z + u_y (w_x + t w_y) + (b/2 - d) (a_wx + t a_wy), m/s^2.
+        """
+        return super().inflow_forcing(u, self._pitch(w), accel_z, accel_wx)
+
+
 def model_from_dict(data: dict, n_inflow: int = 6) -> tuple[StrainBeam, StripAerodynamics]:
     """Structure and strips from one data dict (the StrainBeam format plus an `aero` list of surfaces).
+
+    The optional key ``strip_section`` (a value of :data:`STRIP_SECTIONS`, or ``{value: ..., source: ...}``) says
+    how the section of a swept member is formulated: "beam_normal" (default, :class:`StripAerodynamics`) or
+    "flow_normal" (:class:`FlowNormalStrips`, pitch about the flow-normal axis and the streamwise section's
+    coefficients).
 
     Parameters
     ----------
     data : dict
-        Model description (:meth:`StrainBeam.from_dict` keys plus ``aero``).
+        Model description (:meth:`StrainBeam.from_dict` keys plus ``aero`` and optionally ``strip_section``).
     n_inflow : int, optional
         Peters inflow states per strip. Default 6.
 
@@ -386,17 +525,22 @@ def model_from_dict(data: dict, n_inflow: int = 6) -> tuple[StrainBeam, StripAer
     beam : aselib.structures.strain_beam.StrainBeam
         The structure.
     aero : StripAerodynamics
-        Its strips.
+        Its strips (a :class:`FlowNormalStrips` for "flow_normal").
 
     Raises
     ------
     ValueError
-        If there is no ``aero`` list, or the structure or surfaces are refused.
+        If there is no ``aero`` list, ``strip_section`` is not one of :data:`STRIP_SECTIONS`, or the structure or
+        surfaces are refused.
     """
     if "aero" not in data or not data["aero"]:
         raise ValueError("model data has no 'aero' surfaces")
+    section = value_in_si(data.get("strip_section", "beam_normal"), "strip_section")
+    if section not in STRIP_SECTIONS:
+        raise ValueError(f"strip_section must be one of {STRIP_SECTIONS}, got {section!r}")
     beam = StrainBeam.from_dict(data)
-    return beam, StripAerodynamics(beam, list(data["aero"]), n_inflow=n_inflow)
+    strips = FlowNormalStrips if section == "flow_normal" else StripAerodynamics
+    return beam, strips(beam, list(data["aero"]), n_inflow=n_inflow)
 
 
 def model_from_yaml(path, n_inflow: int = 6) -> tuple[StrainBeam, StripAerodynamics]:

@@ -302,7 +302,7 @@ MEMBER_KEYS = ("name", "section", "n_elements", "start", "end", "length", "direc
                "twist_deg", "parent", "parent_node", "initial_strain", "note", "source")
 MASS_KEYS = ("member", "node", "mass", "offset", "inertia", "name", "note", "source")
 MODEL_KEYS = ("sections", "members", "lumped_masses", "n_gauss", "stiffness_damping", "name", "note", "source",
-              "units", "aero")          # "aero": the strip surfaces, read by aselib.aero.strip.model_from_dict
+              "units", "aero", "strip_section")   # the strips, read by aselib.aero.strip.model_from_dict
 
 
 @dataclass(frozen=True)

@@ -554,221 +554,221 @@ entries:
     where: "sec. 2.1.6, fig. 2.6"
     says: "the coupled bending modes are stable at 100 m/s (initially stable)"
     form: {"stable": {"at": [100], "unit": "m/s"}}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.bending_unstable_at_125
     kind: claim
     seed: thesis
     where: "sec. 2.1.6, fig. 2.6 ('transition to unstable at 112 m/s')"
     says: "the coupled bending modes are unstable by 125 m/s"
     form: {"unstable": {"at": [125], "unit": "m/s"}}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.rigid_modes_stable
     kind: claim
     seed: thesis
     where: "sec. 2.1.6, fig. 2.7 ('the phugoid and short period modes are stable throughout the entire range')"
     says: "phugoid and short period stable from 100 to 125 m/s"
     form: {"stable": {"over": [100, 125], "unit": "m/s"}}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_90.open_loop_stable
     kind: claim
     seed: thesis
     where: "sec. 3.1.1 ('Although the open loop response is stable')"
     says: "open loop stable at 90 m/s in the 1-cos gust"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_90.lqr_fewer_periods
     kind: claim
     seed: thesis
     where: "sec. 3.1.1, fig. 3.1 (seven periods reduced to three)"
     says: "the LQR reduces the pitch periods in the first 4 s"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_90.lqr_smaller_pitch
     kind: claim
     seed: thesis
     where: "sec. 3.1.1, fig. 3.1 (over 2 deg to under 1 deg)"
     says: "the LQR reduces the pitch amplitude"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_90.tip_reduced
     kind: claim
     seed: thesis
     where: "sec. 3.1.1, fig. 3.2"
     says: "less vibration and a reduced magnitude of the wing-tip displacement"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_90.root_moment_reduced
     kind: claim
     seed: thesis
     where: "sec. 3.1.1, fig. 3.3 ('reduced by 100 newton meters')"
     says: "the LQR reduces the root bending moment"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_110.frequency_higher_than_90
     kind: claim
     seed: thesis
     where: "sec. 3.1.2, fig. 3.5"
     says: "the open-loop pitch frequency is higher at 110 than at 90 m/s"
     form: {"greater_than": ["periods_110", "periods_90"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_110.loading_higher_than_90
     kind: claim
     seed: thesis
     where: "sec. 3.1.2, fig. 3.7"
     says: "the root moment is larger at 110 than at 90 m/s"
     form: {"greater_than": ["moment_110", "moment_90"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_110.lqr_fewer_periods
     kind: claim
     seed: thesis
     where: "sec. 3.1.2 ('from 11 to 5')"
     says: "the LQR reduces the pitch periods at 110 m/s"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_110.tip_reduced
     kind: claim
     seed: thesis
     where: "sec. 3.1.2, fig. 3.6"
     says: "the tip displacement is reduced at 110 m/s"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_110.root_moment_reduced
     kind: claim
     seed: thesis
     where: "sec. 3.1.2, fig. 3.7"
     says: "the root moment is reduced at 110 m/s"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_120.open_loop_unstable
     kind: claim
     seed: thesis
     where: "sec. 3.1.3 ('past its flutter boundary of 112 m/s and plunges'; 'unflyable within 10 seconds')"
     says: "the open loop is unstable at 120 m/s"
     form: {"unstable": {"at": [120], "unit": "m/s"}}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.discrete_120.lqr_controls
     kind: claim
     seed: thesis
     where: "sec. 3.1.3 ('The controller is able to effectively control this instability')"
     says: "the LQR holds the post-flutter aircraft in the 1-cos gust at 120 m/s"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_90.open_loop_stable
     kind: claim
     seed: thesis
     where: "sec. 3.2.1 ('At 90 m/s the aircraft is still stable')"
     says: "open loop stable at 90 m/s in turbulence"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_90.pitch_extremes_aligned
     kind: claim
     seed: thesis
     where: "sec. 3.2.1, fig. 3.14 ('minimum and maximum magnitudes of the open and closed response are closely aligned for the pitch angle')"
     says: "open and closed-loop pitch extremes closely aligned (Dryden, 90 m/s)"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_90.reduced_less_than_discrete
     kind: claim
     seed: thesis
     where: "sec. 3.2.1 ('reduced but not as efficiently as the discrete gust cases')"
     says: "the root moment is reduced less in turbulence than in the 1-cos gust at 90 m/s"
     form: {"less_than": ["dryden", "discrete"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_110.open_loop_unstable
     kind: claim
     seed: thesis
     where: "sec. 3.2.2 ('the aircraft experiences instability'; amplitude 'growing in the open loop case')"
     says: "the open loop is unstable at 110 m/s in turbulence"
     form: {"unstable": {"at": [110], "unit": "m/s"}}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_110.lqr_suppresses
     kind: claim
     seed: thesis
     where: "sec. 3.2.2 ('the LQR controller is able to suppress this instability')"
     says: "the LQR suppresses the growth in turbulence at 110 m/s"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_120.quicker_than_110
     kind: claim
     seed: thesis
     where: "sec. 3.2.3 ('plunges at a much greater rate than the 110 m/s case')"
     says: "in turbulence the open loop plunges more at 120 than at 110 m/s"
     form: {"greater_than": ["plunge_120", "plunge_110"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_120.lqr_suppresses
     kind: claim
     seed: thesis
     where: "sec. 3.2.3, fig. 3.26 ('reducing the root bending moment ... by an order of magnitude')"
     says: "the LQR holds the aircraft in turbulence at 120 m/s and reduces the root moment"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.nogust_120.open_loop_unstable
     kind: claim
     seed: thesis
     where: "sec. 3.3.1 ('the aircraft will experience instability without any other perturbations')"
     says: "unstable at 120 m/s without a gust"
     form: {"unstable": {"at": [120], "unit": "m/s"}}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.nogust_120.plunges_faster_than_gust_cases
     kind: claim
     seed: thesis
     where: "sec. 3.3.1, fig. 3.28 ('plunges ... at a higher rate than either gust case')"
     says: "without a gust the aircraft plunges more than in either gust case at 120 m/s"
     form: {"greater_than": ["nogust", "gust"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.nogust_120.elevator_minimal
     kind: claim
     seed: thesis
     where: "sec. 3.3.1, fig. 3.31 ('minimal deflections')"
     says: "without a gust the elevator deflects less than in the gust cases at 120 m/s"
     form: {"less_than": ["nogust", "gust"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.controller_fails_125
     kind: claim
     seed: thesis
     where: "sec. 3.3.2, fig. 3.32 ('the controller fails in such an extreme condition'; 'the closed loop performance is worse than that of the open loop')"
     says: "the closed loop is unstable at 125 m/s"
     form: {"unstable": {"at": [125], "unit": "m/s"}}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.controller_125_reduces_vibration
     kind: claim
     seed: thesis
     where: "sec. 3.3.2 ('the controller reduces the magnitude of the vibration in both the tip displacement and root bending moment')"
     says: "at 125 m/s the LQR still reduces the tip vibration"
     form: {"less_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.best_post_flutter
     kind: claim
     seed: thesis
     where: "sec. 4.1 ('seemed to perform best at the post flutter speed')"
     says: "the root-moment reduction is largest at 120 m/s, then 110, then 90"
     form: {"ordering": ["120", "110", "90"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.gust_profile_indifferent
     kind: claim
     seed: thesis
     where: "sec. 4.1 ('The two different gust profiles did not seem to affect the performance')"
     says: "the reduction is about the same in the 1-cos and the Dryden gust"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.dryden_90.pitch_not_reduced
     kind: claim
     seed: thesis
     where: "sec. 4.1 ('did reduce the frequency but did not reduce the magnitude of the pitch angle')"
     says: "in turbulence at 90 m/s the LQR does not reduce the pitch magnitude"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.delays_instability
     kind: claim
     seed: thesis
     where: "abstract ('delay the onset of unstable behavior')"
     says: "the LQR delays the onset of the instability"
     form: {"greater_than": ["closed", "open"]}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"
   - id: bwb.claim.sea_level.rigid_states_no_benefit
     kind: claim
     seed: thesis
     where: "sec. 2.1.5 ('The rigid body motion state beta was included in certain cases but was found to not have a beneficial impact')"
     says: "weighting the rigid-body states brings no benefit"
     form: {"holds": true}
-    note: "scenario sea_level (sea-level density, chord read normal to the reference line, wing flat-bending factor calibrated to 112 m/s there): the same claim read again"
+    note: "scenario sea_level (sea-level density, chord read normal to the reference line, the default flow-normal section, wing flat-bending factor of the sweep nearest 112 m/s there): the same claim read again"

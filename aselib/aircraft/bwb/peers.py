@@ -9,12 +9,13 @@ each modelling difference between them and our model:
   (:func:`crossing_bracket`; both peers give their number by linear interpolation on a 5 m/s grid), and the
   stiffness-proportional structural damping a mode's speed-independent real part implies
   (:func:`implied_stiffness_damping`);
-* the one aerodynamic formulation of AeroBeams.jl that differs from ours with the same (streamwise) chord reading,
-  :class:`FlowNormalStrips`: the section is pitched about the axis normal to the flight direction (its basis W is
-  the beam basis yawed by the sweep, so the bending-slope rate of a swept member pitches the streamwise section and
-  the section moment acts about that axis), and the section coefficients (cm0, control surface, cd0) refer to the
-  streamwise section;
-* :func:`build_variant`, the model of a :class:`~aselib.aircraft.bwb.variants.ModelSettings` with such strips.
+* the peers' section of a swept member, :class:`~aselib.aero.strip.FlowNormalStrips` (re-exported here; the
+  default of the BWB's data file since notebook 09 adopted it, key ``strip_section``): the section is pitched
+  about the axis normal to the flight direction (AeroBeams.jl's basis W, the beam basis yawed by the sweep, so the
+  bending-slope rate of a swept member pitches the streamwise section and the section moment acts about that
+  axis), and the section coefficients (cm0, control surface, cd0) refer to the streamwise section;
+* :func:`build_variant`, the model of a :class:`~aselib.aircraft.bwb.variants.ModelSettings` with strips other
+  than the data file's (the halves of that formulation, one at a time, in the gap study).
 
 The peers' numbers themselves, with their citations, are in notebook 09's data file of peer results.
 """
@@ -24,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from aselib.aero.strip import FORWARD, StripAerodynamics
+from aselib.aero.strip import FlowNormalStrips  # noqa: F401  (re-exported: the peers' section)
 
 from .flight import SymmetricFlexibleAircraft
 
@@ -103,137 +104,6 @@ def implied_stiffness_damping(frequency_hz, real_part) -> np.ndarray:
     wd = 2 * np.pi * np.asarray(frequency_hz, float)
     re = np.asarray(real_part, float)
     return -2.0 * re / (wd ** 2 + re ** 2)
-
-
-class FlowNormalStrips(StripAerodynamics):
-    """Strips whose section pitches about the axis normal to the flight direction (AeroBeams.jl's basis W).
-
-    AeroBeams.jl (L. G. P. dos Santos, open Julia code; src/Aerodynamics.jl and src/AeroProperties.jl of the
-    versions whose documented BWB flutter example finds 132.5 m/s) resolves the relative wind and the angular
-    velocity of each element in a basis W, the beam basis yawed by the sweep Lambda, so W_x is normal to the flight
-    direction; the section's pitch rate is Omega_a = W_x . omega, its moment acts about W_x, and its loads per unit
-    beam length are 1/2 rho U^2 c cos^2(Lambda) [c_t, c_n, c c_m] with c the streamwise chord. With the same
-    streamwise chord our strips (:class:`~aselib.aero.strip.StripAerodynamics`, section normal to the beam)
-    have the same lift, apparent mass and reduced-time scale; they differ in:
-
-    * `kinematics`: the pitch rate is the component along the beam, w_x, instead of
-      W_x . omega / cos(Lambda) = w_x + t w_y (t = tan(Lambda) signed, w_y the bending-slope rate), so a swept
-      member's bending rate does not pitch our section; and the section moment acts about w_x instead of
-      W_x (the moment (m_x, t m_x, 0) in the section frame, so that its work with w_x + t w_y is unchanged).
-      Here every pitch-rate term (the 3/4-chord upwash, the apparent mass, the moment terms, the inflow
-      forcing) uses w_x + t w_y; the flight model (:class:`~aselib.aircraft.bwb.flight.FlexibleAircraftBase`)
-      reads t from `pitch_axis_slope` and passes the acceleration a_wx + t a_wy to :meth:`inflow_forcing`;
-    * `coefficients`: cm0, the control-surface coefficients and cd0 multiply the streamwise section's
-      1/2 rho U^2 c cos^2(Lambda) (moment about W_x) in AeroBeams.jl, ours the normal section's
-      1/2 rho (U cos Lambda)^2 (c cos Lambda): here they are divided by cos(Lambda) to match (the moment
-      coefficients' projection on w_x included).
-
-    Parameters
-    ----------
-    beam : aselib.structures.strain_beam.StrainBeam
-        The structure.
-    surfaces : sequence of dict
-        As for :class:`~aselib.aero.strip.StripAerodynamics` (the chord read "streamwise" is the case of the
-        peers).
-    n_inflow : int, optional
-        Peters inflow states per strip. Default 6.
-    kinematics : bool, optional
-        Pitch about the flow-normal axis. Default True.
-    coefficients : bool, optional
-        Section coefficients of the streamwise section. Default True.
-
-    Raises
-    ------
-    ValueError
-        As :class:`~aselib.aero.strip.StripAerodynamics`, or if neither change is asked for.
-    """
-
-    def __init__(self, beam, surfaces, n_inflow: int = 6, kinematics: bool = True, coefficients: bool = True):
-        if not (kinematics or coefficients):
-            raise ValueError("FlowNormalStrips needs kinematics or coefficients (otherwise use StripAerodynamics)")
-        super().__init__(beam, surfaces, n_inflow=n_inflow)
-        H = beam.kinematics(beam.eps0, stations=self.stations).H
-        wx, wy = H[:, :3, 0], H[:, :3, 1]
-        # the in-plane axis normal to the flight direction, with the sense of the beam axis
-        normal = wx - np.outer(wx @ FORWARD, FORWARD)
-        normal /= np.linalg.norm(normal, axis=1)[:, None]
-        cos_sweep = np.einsum("ka,ka->k", normal, wx)
-        self.pitch_axis_slope = (np.einsum("ka,ka->k", normal, wy) / cos_sweep) if kinematics else np.zeros(
-            self.n_strips)
-        self.kinematics, self.coefficients = bool(kinematics), bool(coefficients)
-        if coefficients:
-            # only where the chord was read streamwise (cos_sweep < 1): there the section is the streamwise one
-            scale = np.where(self.cos_sweep < 1.0, 1.0 / self.cos_sweep, 1.0)
-            self.cm0, self.cd0 = self.cm0 * scale, self.cd0 * scale
-            self.cl_d, self.cm_d, self.cd_d = self.cl_d * scale, self.cm_d * scale, self.cd_d * scale
-
-    def _projection(self) -> np.ndarray:
-        """P (n_strips, 6, 6): body twist (v, w) -> (v, w with w_x replaced by w_x + t w_y)."""
-        P = np.broadcast_to(np.eye(6), (self.n_strips, 6, 6)).copy()
-        P[:, 3, 4] = self.pitch_axis_slope
-        return P
-
-    def apparent_mass(self, rho: float) -> np.ndarray:
-        """Apparent-mass matrices P^T M_a P on the body twist of each strip (pitch about the flow-normal axis).
-
-        Parameters
-        ----------
-        rho : float
-            Air density, kg/m^3.
-
-        Returns
-        -------
-        numpy.ndarray, shape (n_strips, 6, 6)
-            The matrices of :meth:`StripAerodynamics.apparent_mass` in the coordinates (v, w_x + t w_y).
-        """
-        P = self._projection()
-        return np.swapaxes(P, -1, -2) @ super().apparent_mass(rho) @ P
-
-    def _pitch(self, w):
-        w = np.array(w, dtype=np.result_type(w, float))
-        w[..., 0] = w[..., 0] + self.pitch_axis_slope * w[..., 1]
-        return w
-
-    def strip_wrench(self, rho: float, u, w, lam, delta):
-        """Section-frame wrench per strip with the pitch rate and moment about the flow-normal axis.
-
-        Parameters
-        ----------
-        rho : float
-            Air density, kg/m^3.
-        u, w : numpy.ndarray, shape (..., n_strips, 3)
-            Relative velocity and angular velocity of the section, section frame.
-        lam : numpy.ndarray, shape (..., n_strips, N)
-            Inflow states, m/s.
-        delta : numpy.ndarray, shape (..., n_strips)
-            Control deflection per strip, rad.
-
-        Returns
-        -------
-        numpy.ndarray, shape (..., n_strips, 6)
-            Force and moment per strip in the section frame; the moment is (m_x, t m_x, 0).
-        """
-        W = super().strip_wrench(rho, u, self._pitch(w), lam, delta)
-        W[..., 4] = self.pitch_axis_slope * W[..., 3]
-        return W
-
-    def inflow_forcing(self, u, w, accel_z, accel_wx):
-        """Inflow forcing with the pitch rate and acceleration about the flow-normal axis.
-
-        Parameters
-        ----------
-        u, w : numpy.ndarray, shape (..., n_strips, 3)
-            Relative velocity and angular velocity of the section, section frame.
-        accel_z, accel_wx : numpy.ndarray, shape (..., n_strips)
-            Normal acceleration and the pitch acceleration about the flow-normal axis, a_wx + t a_wy (what the
-            flight model passes for these strips).
-
-        Returns
-        -------
-        numpy.ndarray, shape (..., n_strips)
-            -a_z + u_y (w_x + t w_y) + (b/2 - d) (a_wx + t a_wy), m/s^2.
-        """
-        return super().inflow_forcing(u, self._pitch(w), accel_z, accel_wx)
 
 
 def build_variant(settings, data: dict, strips: type = FlowNormalStrips, **strip_options):
@@ -390,7 +260,8 @@ class GapCase:
     changes : tuple of str
         Names of :data:`aselib.aircraft.bwb.variants.CHANGES` appended.
     strips : dict or None
-        Options of :class:`FlowNormalStrips` (None: the baseline strips).
+        Options of :class:`FlowNormalStrips` (None: the strips of the base settings' data, the beam-normal ones
+        in notebook 09's gap study, whose base carries the change "beam_normal").
     """
 
     name: str
@@ -405,7 +276,7 @@ class GapCase:
         Parameters
         ----------
         base : aselib.aircraft.bwb.variants.ModelSettings
-            The baseline settings (sea level, factor 1 in notebook 09).
+            The baseline settings (sea level, factor 1 and the beam-normal section in notebook 09).
         data : dict
             The BWB model data.
 
@@ -422,9 +293,10 @@ class GapCase:
 
 FLOW_NORMAL = (("kinematics", True), ("coefficients", True))
 
-#: the differences tested in notebook 09 (each alone, then the flow-normal section with the others)
+#: the differences tested in notebook 09 on the beam-normal section (each alone, then the flow-normal section,
+#: notebook 09's default since it adopted the peers' convention, with the others)
 GAP_CASES: dict[str, GapCase] = {c.name: c for c in [
-    GapCase("baseline", "ours: beam-normal section, Peters 4 states, damping 1e-4 s"),
+    GapCase("baseline", "beam-normal section (the thesis's w frame), Peters 4 states, damping 1e-4 s"),
     GapCase("inflow_6", "6 Peters inflow states (instead of 4)", settings=(("n_inflow", 6),)),
     GapCase("inflow_8", "8 Peters inflow states", settings=(("n_inflow", 8),)),
     GapCase("damping_3e-5", "structural damping 3e-5 s (AeroBeams.jl's example and create_BWB set none)",

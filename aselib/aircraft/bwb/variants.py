@@ -184,6 +184,13 @@ def _chord(direction):
     return apply
 
 
+def _strip_section(section):
+    def apply(data, s):
+        data["strip_section"] = section
+        return data, s
+    return apply
+
+
 def _field(**values):
     def apply(data, s):
         return data, replace(s, **values)
@@ -219,6 +226,10 @@ CHANGES: dict[str, Change] = {
     "chord_normal": Change("tabulated chord read normal to the reference line (instead of streamwise)",
                            _chord("normal")),
     "chord_streamwise": Change("tabulated chord read streamwise", _chord("streamwise")),
+    "beam_normal": Change("section normal to the reference line pitching about it (instead of the peers' "
+                          "flow-normal section)", _strip_section("beam_normal")),
+    "flow_normal": Change("the peers' flow-normal section (pitch about the flow-normal axis, streamwise "
+                          "coefficients)", _strip_section("flow_normal")),
     "no_damping": Change("structural damping 0 (instead of 1e-4 s)", _field(stiffness_damping=0.0)),
     "inflow_6": Change("6 inflow states (instead of 4)", _field(n_inflow=6)),
     "inflow_2": Change("2 inflow states (instead of 4)", _field(n_inflow=2)),

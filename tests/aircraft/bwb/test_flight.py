@@ -132,11 +132,11 @@ def test_bad_inputs_raise_clear_errors(tmp_path, bwb):
         SymmetricFlexibleAircraft.from_yaml(MODEL, 6096.0, flat_bending_factor=0.0)
     with pytest.raises(TrimError, match="no level-flight trim at 20 m/s"):
         bwb.trim(20.0)
-    # at 40 m/s only the elevon limit is in the way: the error names the argument to raise
-    with pytest.raises(TrimError, match=r"elevon -?\d+\.\d deg beyond \+-30 deg \(the limit is the argument "
+    # at 40 m/s (elevon about -27 deg) a 20 deg limit is all that is in the way: the error names the argument to raise
+    with pytest.raises(TrimError, match=r"elevon -?\d+\.\d deg beyond \+-20 deg \(the limit is the argument "
                                         r"control_limit_deg"):
-        bwb.trim(40.0)
-    assert abs(np.degrees(bwb.trim(40.0, control_limit_deg=45.0).controls[0])) > 30.0
+        bwb.trim(40.0, control_limit_deg=20.0)
+    assert abs(np.degrees(bwb.trim(40.0, control_limit_deg=45.0).controls[0])) > 20.0
     with pytest.raises(ValueError, match="speed must be positive"):
         bwb.trim(-5.0)
 

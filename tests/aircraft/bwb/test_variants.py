@@ -52,15 +52,33 @@ def test_sea_level_and_chord_reading_reach_the_model():
     assert set(CHANGES) >= {"sea_level", "prandtl_glauert", "chord_normal", "chord_streamwise"}
 
 
-@pytest.mark.parametrize("changes, peer", [((), 132.5), (("chord_normal",), 118.1)])
+@pytest.mark.parametrize("changes, peer", [((), 132.5), (("beam_normal", "chord_normal"), 118.1)])
 def test_sea_level_instability_agrees_with_aeroBeams_under_the_same_chord_reading(changes, peer):
     """Published benchmark from an independent code with the same data: AeroBeams.jl's BWB flutter example at sea
-    level, 132.5 m/s with the chord read streamwise (its documentation, docs/src/literate/BWBflutter.md) and
-    118.1 m/s with the chord read normal to the beam (its later example, test/examples/eigenAeroelastic/
-    BWBflutter.jl). Ours (no compressibility correction, which AeroBeams applies) within 3 % of each."""
+    level, 132.5 m/s with the chord read streamwise and its flow-normal section (its documentation,
+    docs/src/literate/BWBflutter.md; the data file's default), and 118.1 m/s with the chord read normal to the beam
+    (its later example, test/examples/eigenAeroelastic/BWBflutter.jl), met by our beam-normal section with that
+    reading. Ours within 3 % of each."""
     from aselib.aircraft.bwb.flight import instability_speed_search
 
     model = ModelSettings(0.0, changes=changes).build(DATA)
     speed, freq = instability_speed_search(model, [100.0, 125.0, 150.0], xtol=0.2)
     assert speed == pytest.approx(peer, rel=0.03)
     assert freq == pytest.approx(47.9, rel=0.05)                   # the ~7.6 Hz symmetric mode in both codes
+
+
+def test_section_changes_reach_the_strips():
+    """The data file's default is the peers' flow-normal section; "beam_normal" gives the section normal to the
+    reference line, the same model as building those strips directly (the same right-hand side), and
+    "flow_normal" gives the default back."""
+    from aselib.aero.strip import FlowNormalStrips, StripAerodynamics
+    from aselib.aircraft.bwb.peers import build_variant
+
+    settings = ModelSettings(0.0, n_inflow=2)
+    default, beam = settings.build(DATA), settings.with_changes("beam_normal").build(DATA)
+    assert type(default.aero) is FlowNormalStrips and type(beam.aero) is StripAerodynamics
+    assert type(settings.with_changes("beam_normal", "flow_normal").build(DATA).aero) is FlowNormalStrips
+    direct = build_variant(settings, DATA, strips=StripAerodynamics)
+    trim = beam.trim(100.0)
+    np.testing.assert_allclose(beam.rhs(trim.x, trim.u), direct.rhs(trim.x, trim.u), rtol=0, atol=1e-12)
+    assert np.max(np.abs(default.rhs(trim.x, trim.u))) > 1e-3     # the default's strips load the swept wing otherwise
