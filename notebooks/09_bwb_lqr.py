@@ -47,15 +47,22 @@
 # * The Dryden gust is lagged over one wing-chord transit (0.549 m / V) before it reaches the strips: the Dryden
 #   vertical filter's rate is white noise, so the gust-rate (apparent-mass) input would otherwise grow as the step
 #   shrinks (a stand-in for gust penetration, which strip theory with a chord-uniform gust leaves out).
-# * **The section of a swept member** (the peers' convention, data file `chord_direction`): every strip is the
-#   section normal to its element's reference line (Chiego sec. 2.1.1: w_y towards the leading edge), and the
-#   tabulated chords are read as **streamwise**, so the section's chord is c cos(sweep) with the sweep from the
-#   members' key points (30.0 deg on the wing, 8.2 deg forward on the body): the independence principle, as in
-#   AeroBeams.jl's strip loads (L. G. P. dos Santos, AeroBeams.jl, open Julia code, `create_BWB` and
-#   `aero_loads_resultants!`: per unit beam length 1/2 rho U^2 c cos^2(sweep) [c_t, c_n, c c_m]) in the versions
-#   whose documented BWB flutter example finds 132.5 m/s at sea level beside UM/NAST's 137.7 m/s. AeroBeams' later
-#   versions read the same 0.549 m as the chord normal to the beam (streamwise chord c / cos(sweep)) and find
-#   118.1 m/s; UM/NAST's own definition is not public. Both readings are computed below.
+# * **The section of a swept member: the peers' convention** (data file keys `strip_section` and
+#   `chord_direction`). Both published codes of this aircraft formulate the strips so, and this notebook adopts it
+#   by default: AeroBeams.jl (L. G. P. dos Santos, open Julia code, `create_BWB`, src/Aerodynamics.jl and
+#   src/AeroProperties.jl, the versions whose documented BWB flutter example, docs/src/literate/BWBflutter.md, finds
+#   132.5 m/s at sea level beside UM/NAST's 137.7 m/s) resolves each strip in a basis W, the beam basis yawed by the
+#   sweep: the section **pitches about the axis normal to the flight direction** (a swept wing's bending-slope rate
+#   pitches it, its moment acts about that axis), the tabulated chord is **streamwise** (per unit beam length the
+#   loads 1/2 rho U^2 c cos^2(sweep) [c_t, c_n, c c_m], the independence principle, sweep from the members' key points:
+#   30.0 deg on the wing, 8.2 deg forward on the body), and cm0, the elevon and cd0 are the streamwise section's
+#   (`aselib.aero.strip.FlowNormalStrips`). UM/NAST (2024 version, its trim tables shipped with AeroBeams.jl) trims
+#   this aircraft as that formulation does (table `peers_trim`). The section normal to the reference line pitching
+#   about it (Chiego's w frame, sec. 2.1.1; this notebook's default before) is the named comparison case
+#   `beam_normal`, and the chord read normal to the beam (AeroBeams' later versions, 118.1 m/s) the case
+#   `chord_normal`; what each choice moves is computed below. Structural damping is not part of the convention: the
+#   two peers differ (AeroBeams' example none, UM/NAST 5e-4 s read off its eigenvalue table), ours stays the stated
+#   assumption between them, and UM/NAST's value is a case of the gap study.
 # * The one calibration: the factor on the wing's flat-bending rigidity (Chiego's "larger flat bending rigidity"
 #   is not printed), chosen so that the bending instability appears at 112 m/s, if the factor can do it.
 # * **Two scenarios.** The headline keeps the thesis's 6096 m. The second, named `sea_level`, tests the hypothesis
@@ -77,7 +84,7 @@
 altitude_m = 6096.0                   # trim altitude (thesis sec. 2.1.6)
 n_inflow = 4                          # Peters inflow states per strip (modest: run time)
 structural_damping_s = 1.0e-4         # stiffness-proportional damping C = c K (assumption: source silent)
-calibration_factors = [1.0, 2.0, 3.0, 4.0, 6.0]     # wing EI_flat factors swept for the instability speed
+calibration_factors = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0]   # wing EI_flat factors swept for the instability speed
 calibration_search_speeds = [110.0, 135.0, 160.0, 185.0, 210.0]   # grid (m/s) on which the instability is sought
 calibration_xtol = 0.2                # m/s, refinement of each instability speed
 target_instability_speed = 112.0      # m/s (thesis sec. 2.1.6)
@@ -87,11 +94,11 @@ peer_gap_cases = ["baseline", "inflow_6", "inflow_8", "damping_3e-5", "damping_u
                   "flow_normal+damping_umnast", "flow_normal+inflow_6+damping_umnast"]   # peers.GAP_CASES
 peer_gap_search_speeds = [100.0, 125.0, 150.0, 175.0]   # m/s, grid of the gap study
 peer_trim_speeds = [80.0, 100.0, 130.0, 160.0]           # m/s, trims compared with UM/NAST's
-sensitivity_cases = [["outer_elevon"], ["prandtl_glauert"], ["chord_normal"],   # one assumption changed per case
-                     ["cm0_zero"], ["sea_level", "prandtl_glauert"]]   # (~10 s each; names of variants.CHANGES)
+sensitivity_cases = [["beam_normal"], ["outer_elevon"], ["prandtl_glauert"], ["chord_normal"],   # one assumption
+                     ["cm0_zero"], ["sea_level", "prandtl_glauert"]]   # per case (~10 s each; variants.CHANGES)
 sea_level_changes = ["sea_level", "chord_normal"]  # scenario 'sea_level' (see the scenario's section for the chord)
 sea_level_factors = [2.5, 3.0, 3.5, 4.0]          # wing EI_flat factors swept at sea level
-sea_level_streamwise_factors = [3.0, 4.0, 6.0]    # the same sweep with the streamwise chord (shown: out of reach)
+sea_level_streamwise_factors = [2.0, 4.0, 6.0]    # the same sweep with the streamwise chord (shown: out of reach)
 sea_level_search_speeds = [90.0, 105.0, 120.0, 135.0, 150.0]   # m/s
 sea_level_root_locus_speeds = [100.0, 105.0, 110.0, 112.5, 115.0, 120.0, 125.0]
 sensitivity_xtol = 0.5                # m/s, refinement of the sensitivity instability speeds
@@ -277,38 +284,50 @@ print(f"factor used: {factor:g}; instability speed {U_f:.1f} m/s at {w_f:.1f} ra
 # reports the 14 % gap to UM/NAST). AeroBeams' BWB aerofoil has the lift slope 2 pi / beta, but `create_BWB` updates
 # it with the flight Mach number only when asked (`updateAirfoilParameters`, default false, not set in the
 # documented example), so its 132.5 m/s rests on the aerofoil built at Mach 0: 2 pi, as ours. We compute the same
-# point under both readings.
+# point with the default (the peers' section, chord streamwise), with the beam-normal section, and with the chord read
+# normal to the beam.
 
 # %%
-U_sl, w_sl = ff.instability_speed_search(build(1.0, ModelSettings(0.0, n_inflow=n_inflow,
-                                                                  stiffness_damping=structural_damping_s)),
-                                         validation_search_speeds, xtol=calibration_xtol)
-NORMAL_SL = ModelSettings(0.0, n_inflow=n_inflow, stiffness_damping=structural_damping_s, changes=("chord_normal",))
-U_sl_n, w_sl_n = ff.instability_speed_search(build(1.0, NORMAL_SL), validation_search_speeds, xtol=calibration_xtol)
-PEERS = {"AeroBeams.jl, chord streamwise (documented example)": 132.5, "UM/NAST 2024": 137.7,
-         "AeroBeams.jl, chord normal (later example)": 118.1}
+SEA_BASE = ModelSettings(0.0, n_inflow=n_inflow, stiffness_damping=structural_damping_s)
+READINGS_SL = {"flow-normal section, chord streamwise (the peers', default)": (),
+               "beam-normal section, chord streamwise (the earlier default)": ("beam_normal",),
+               "flow-normal section, chord normal to the reference line": ("chord_normal",),
+               "beam-normal section, chord normal to the reference line": ("beam_normal", "chord_normal")}
+found_sl = dict(zip(READINGS_SL, map_cases(lambda changes: ff.instability_speed_search(
+    build(1.0, SEA_BASE.with_changes(*changes)), validation_search_speeds, xtol=calibration_xtol),
+    list(READINGS_SL.values()))))
+(U_sl, w_sl), (U_sl_b, w_sl_b), (U_sl_n, w_sl_n), (U_sl_bn, w_sl_bn) = found_sl.values()
+NORMAL_SL = SEA_BASE.with_changes("chord_normal")
 pct = lambda ours, ref: f"{100 * (ours / ref - 1):+.1f} %"
+target_met = "met" if abs(U_sl / 132.5 - 1) <= 0.03 else "not met"
 out.result("bwb.validation.sea_level_instability_speed", U_sl, "m/s",
-           note=f"factor 1, sea level, chord streamwise (the default): AeroBeams.jl 132.5 m/s ({pct(U_sl, 132.5)}), "
+           note=f"factor 1, sea level, the peers' section (flow-normal pitch axis, streamwise chord and coefficients, "
+                f"the default): AeroBeams.jl 132.5 m/s ({pct(U_sl, 132.5)}; target within 3 % {target_met}), "
                 f"UM/NAST 137.7 m/s ({pct(U_sl, 137.7)}); lift slope 2 pi in ours and in AeroBeams' example")
 out.result("bwb.validation.sea_level_instability_frequency", w_sl, "rad/s",
            note="critical root; UM/NAST 47.5 rad/s, AeroBeams 47.9 rad/s")
+out.result("bwb.validation.sea_level_instability_speed.beam_normal", U_sl_b, "m/s",
+           note=f"the comparison case: section normal to the reference line pitching about it (the earlier default), "
+                f"chord streamwise: AeroBeams.jl {pct(U_sl_b, 132.5)}, UM/NAST {pct(U_sl_b, 137.7)}")
 out.result("bwb.validation.sea_level_instability_speed.chord_normal", U_sl_n, "m/s",
-           note=f"the chord read normal to the reference line: AeroBeams.jl's later reading, 118.1 m/s "
-                f"({pct(U_sl_n, 118.1)}); UM/NAST {pct(U_sl_n, 137.7)}")
-rows = [["chord streamwise (default)", U_sl, w_sl, 132.5, pct(U_sl, 132.5), 137.7, pct(U_sl, 137.7)],
-        ["chord normal to the reference line", U_sl_n, w_sl_n, 118.1, pct(U_sl_n, 118.1), 137.7,
-         pct(U_sl_n, 137.7)]]
-out.table("peers_sea_level", ["reading of the tabulated chord", "ours (m/s)", "ours (rad/s)",
-                              "AeroBeams.jl, same reading (m/s)", "ours vs AeroBeams", "UM/NAST (m/s)",
+           note=f"the default section with the chord read normal to the reference line: AeroBeams.jl's later "
+                f"reading, 118.1 m/s ({pct(U_sl_n, 118.1)}), whose section formulation was not checked; UM/NAST "
+                f"{pct(U_sl_n, 137.7)}")
+out.result("bwb.validation.sea_level_instability_speed.beam_normal_chord_normal", U_sl_bn, "m/s",
+           note=f"beam-normal section, chord read normal: AeroBeams.jl's later 118.1 m/s {pct(U_sl_bn, 118.1)}")
+rows = [[name, U, w, 132.5 if "streamwise" in name else 118.1, pct(U, 132.5 if "streamwise" in name else 118.1),
+         137.7, pct(U, 137.7)] for name, (U, w) in found_sl.items()]
+out.table("peers_sea_level", ["section and reading of the tabulated chord", "ours (m/s)", "ours (rad/s)",
+                              "AeroBeams.jl, same chord reading (m/s)", "ours vs AeroBeams", "UM/NAST (m/s)",
                               "ours vs UM/NAST"], rows,
           caption="Sea-level instability of the baseline BWB (factor 1) against the two codes with the same data")
-print(f"sea level, factor 1: streamwise {U_sl:.1f} m/s at {w_sl:.1f} rad/s, normal {U_sl_n:.1f} m/s; "
-      f"{time.perf_counter() - clock:.1f} s so far")
+print(f"sea level, factor 1: " + "; ".join(f"{n}: {U:.1f} m/s at {w:.1f} rad/s" for n, (U, w) in found_sl.items())
+      + f"; {time.perf_counter() - clock:.1f} s so far")
 
 # %% [markdown]
-# ### The remaining gap to UM/NAST, difference by difference
-# With the streamwise chord ours is 0.8 % below AeroBeams.jl and 4.5 % below UM/NAST. What the peers publish fixes
+# ### From the thesis's section to the peers', difference by difference (the gap to UM/NAST)
+# With the beam-normal section and the streamwise chord (the earlier default) ours is 0.8 % below AeroBeams.jl and
+# 4.5 % below UM/NAST; this study is what led to adopting the peers' section. What the peers publish fixes
 # part of the comparison before any run (`data/09_bwb_lqr_peers.yaml`, `aselib.aircraft.bwb.peers`):
 # * **Both numbers are interpolations on 5 m/s grids.** UM/NAST's 137.7 m/s is the linear interpolation of its
 #   critical mode's real part between 135 m/s (-0.99 1/s) and 140 m/s (+0.87 1/s), a jump after a nearly flat
@@ -322,11 +341,13 @@ print(f"sea level, factor 1: streamwise {U_sl:.1f} m/s at {w_sl:.1f} rad/s, norm
 # * **The section of a swept member, beyond the chord.** AeroBeams.jl (the versions read) resolves each strip's
 #   velocities in a basis W, the beam basis yawed by the sweep, so the section pitches about the axis normal to the
 #   flight direction: a swept wing's bending-slope rate pitches it, its moment acts about that axis, and cm0, the
-#   elevon and cd0 multiply the streamwise section's dynamic pressure and chord. Our strips pitch about the beam
-#   axis (`peers.FlowNormalStrips` is the other formulation, same lift, apparent mass and reduced time otherwise).
+#   elevon and cd0 multiply the streamwise section's dynamic pressure and chord. The beam-normal strips pitch about
+#   the beam axis (`FlowNormalStrips`, now the default, is the other formulation, same lift, apparent mass and
+#   reduced time otherwise).
 #
-# Each difference is tested alone on the sea-level baseline (factor 1), then the streamwise-section formulation
-# with the others; the trim (body angle = root angle of attack, elevon) is compared with UM/NAST's trim table.
+# Each difference is tested alone on the beam-normal sea-level baseline (factor 1, the change `beam_normal`), then
+# the streamwise-section formulation (the default) with the others; the trim (body angle = root angle of attack,
+# elevon) is compared with UM/NAST's trim table.
 
 # %%
 from aselib.aircraft.bwb import peers
@@ -342,9 +363,9 @@ out.result("bwb.validation.peers.umnast_crossing_high", um_cross.high, "m/s", no
 out.result("bwb.validation.peers.umnast_structural_damping", float(np.median(c_umnast)), "s",
            note=f"c of C = c K implied by UM/NAST's 13.8 Hz antisymmetric mode, 30-120 m/s ({c_umnast.min():.3g}-"
                 f"{c_umnast.max():.3g} s); ours {structural_damping_s:g} s")
-SEA_BASE = ModelSettings(0.0, n_inflow=n_inflow, stiffness_damping=structural_damping_s)
+BEAM_SL = SEA_BASE.with_changes("beam_normal")          # the gap study starts from the beam-normal section
 GAP = {r.name: r for r in map_cases(peers.gap_case_instability,
-                                    [(name, SEA_BASE, DATA, peer_gap_search_speeds, calibration_xtol, 130.0)
+                                    [(name, BEAM_SL, DATA, peer_gap_search_speeds, calibration_xtol, 130.0)
                                      for name in peer_gap_cases])}
 gap_base = GAP["baseline"].speed
 um_aoa, um_elev = (float(np.interp(130.0, PEER.speeds, v)) for v in (PEER.trim_aoa_deg, PEER.trim_elevon_deg))
@@ -366,13 +387,8 @@ out.table("peers_gap", ["case (sea level, factor 1)", "instability (m/s)", "freq
                         "change (m/s)", "share of the gap to UM/NAST (%)", "vs UM/NAST", "vs AeroBeams.jl",
                         "trim AoA at 130 m/s (deg)", "trim elevon at 130 m/s (deg)"], rows,
           caption="Each modelling difference tested against the peers (sea level, wing EI_flat factor 1)")
-fn = GAP.get("flow_normal")
-if fn is not None:
-    out.result("bwb.validation.sea_level_instability_speed.flow_normal", fn.speed, "m/s",
-               note=f"AeroBeams.jl's streamwise section (pitch about the flow-normal axis, streamwise coefficients): "
-                    f"UM/NAST {pct(fn.speed, PEER.umnast_speed)}, AeroBeams.jl {pct(fn.speed, PEER.aerobeams_speed)}")
-# the trim against UM/NAST's table, ours (beam-normal strips) and the streamwise section
-models = {"ours": build(1.0, SEA_BASE), "streamwise section": peers.build_variant(SEA_BASE, DATA)}
+# the trim against UM/NAST's table: the default (the peers' section) and the beam-normal section
+models = {"default": build(1.0, SEA_BASE), "beam-normal": build(1.0, BEAM_SL)}
 trim_rows, start = [], {k: None for k in models}
 for U in peer_trim_speeds[::-1]:
     row = [U, float(np.interp(U, PEER.speeds, PEER.trim_aoa_deg)), float(np.interp(U, PEER.speeds,
@@ -381,11 +397,11 @@ for U in peer_trim_speeds[::-1]:
         start[k] = m.trim(U, start=start[k])
         row += [np.degrees(start[k].theta), np.degrees(start[k].controls[0])]
     trim_rows.append(row)
-out.table("peers_trim", ["speed (m/s)", "UM/NAST AoA (deg)", "UM/NAST elevon (deg)", "ours AoA (deg)",
-                         "ours elevon (deg)", "streamwise section AoA (deg)", "streamwise section elevon (deg)"],
+out.table("peers_trim", ["speed (m/s)", "UM/NAST AoA (deg)", "UM/NAST elevon (deg)", "default AoA (deg)",
+                         "default elevon (deg)", "beam-normal section AoA (deg)", "beam-normal section elevon (deg)"],
           trim_rows[::-1], caption="Sea-level trim against UM/NAST's (root angle of attack = body angle, elevon)")
 # ours read as UM/NAST's table is read: the growth of the 40-60 rad/s roots on its 5 m/s grid, interpolated
-um_like = peers.GAP_CASES["flow_normal+damping_umnast"].build(SEA_BASE, DATA)
+um_like = peers.GAP_CASES["flow_normal+damping_umnast"].build(BEAM_SL, DATA)
 grid = [U for U in PEER.speeds if 125.0 <= U <= 145.0]
 growth, start = [], None
 for U in grid:
@@ -402,7 +418,7 @@ print(f"gap study: {len(GAP)} cases; {time.perf_counter() - clock:.1f} s so far"
 
 # %% [markdown]
 # **What closes the gap.** AeroBeams.jl's streamwise section (`flow_normal`: pitch about the flow-normal axis and
-# the streamwise section's coefficients) moves the baseline from 131.5 to 136.0 m/s, 1.2 % below UM/NAST, at
+# the streamwise section's coefficients) moves the beam-normal baseline from 131.5 to 136.0 m/s, 1.2 % below UM/NAST, at
 # 48.1 rad/s (UM/NAST 47.5), and puts our trim onto UM/NAST's (table `peers_trim`): the root angle of attack within
 # 0.03 deg and the elevon within 0.2 deg at 80-160 m/s, where the beam-normal strips are 0.15-0.4 deg and up to
 # 1.1 deg off. Of its two halves, the pitch axis gives the speed (136.3 m/s) but not the trim, the coefficients the elevon
@@ -423,13 +439,22 @@ print(f"gap study: {len(GAP)} cases; {time.perf_counter() - clock:.1f} s so far"
 # own 132.5 m/s. The same section formulation puts ours 2.6 % above it, outside its 130-135 m/s grid interval, and
 # the differences left between the two (its two-state Wagner indicial aerodynamics, close to Peters with 8 states
 # here, and no structural damping) move ours by about 1 m/s each, not 3.5 m/s.
+#
+# **What is adopted, and what not.** The section formulation, both halves, is the default of this notebook
+# (`strip_section: flow_normal` in the model file, with its citation): both peers formulate the swept section so,
+# and UM/NAST's trim table tells the two formulations apart. UM/NAST's structural damping is **not** adopted: it is
+# a property of UM/NAST's model, not of the section convention; AeroBeams.jl, the code whose 132.5 m/s is the 3 %
+# target, sets none; and on the peers' section it moves the instability by about 0.6 m/s (136.0 to 136.6 m/s,
+# rows `bwb.validation.gap.flow_normal` and `..._with_damping_umnast`). Ours stays the stated assumption 1e-4 s,
+# between the peers' 0 and 5e-4 s (zero itself is no option: the text above the parameters says why), and
+# UM/NAST's value remains a case of this table.
 
 # %% [markdown]
 # **Sensitivity experiments** (factor 1 unless stated, 6096 m unless stated; first oscillatory root with
 # |Im| > 1 rad/s crossing into the right half plane). The cases of the parameter `sensitivity_cases` (names of
 # `aselib.aircraft.bwb.variants.CHANGES`, one assumption each) are computed in this run (about 10 s each); further
 # changes there ("inflow_6", "inflow_2", "wing_elements_16", "no_wing_point_masses", "half_gravity") were run the
-# same way during the investigation of 2026-12-14 under the earlier chord reading (0.3-1.6 m/s each): set the
+# same way during the investigation of 2026-12-14 under the earlier chord reading and section (0.3-1.6 m/s each): set the
 # parameter to rerun them. "no_damping" is not a meaningful case here: without structural damping the edgewise and
 # highest torsion modes sit at zero damping to round-off, so the search finds a "growing" root at its first speed.
 
@@ -438,7 +463,8 @@ search_grid = [90.0, 110.0, 135.0, 160.0, 185.0, 210.0]
 # The baseline at 6096 m is the factor-1 point of the calibration sweep, the sea-level ones the validation above.
 SENSITIVITY = [("baseline (factor 1, 6096 m)", float(cal.speeds[list(cal.factors).index(1.0)]),
                 float(cal.frequencies[list(cal.factors).index(1.0)]), False),
-               ("sea level", U_sl, w_sl, True), ("sea level; " + NORMAL_SL.describe(), U_sl_n, w_sl_n, True)]
+               ("sea level", U_sl, w_sl, True), ("sea level; " + NORMAL_SL.describe(), U_sl_n, w_sl_n, True),
+               ("sea level; " + BEAM_SL.describe(), U_sl_b, w_sl_b, True)]
 found = map_cases(lambda changes: ff.instability_speed_search(HEADLINE.with_changes(*changes).build(DATA),
                                                                search_grid, xtol=sensitivity_xtol), sensitivity_cases)
 SENSITIVITY += [(HEADLINE.with_changes(*changes).describe(), U, w, "sea_level" in changes)
@@ -855,13 +881,16 @@ for key, (ol, cl) in responses.items():
 # ## Scenario `sea_level`: the thesis's root locus at sea-level density
 # **Hypothesis.** Chiego's 112 m/s at 6096 m is 82 m/s equivalent airspeed, below every published number for this
 # aircraft; if his root locus used sea-level density, a stiffer wing ("larger flat bending rigidity") could put
-# the instability at 112 m/s. Under the default (streamwise) chord reading the factor cannot do it: the sweep
-# below stays near 129 m/s at best. Under the other reading (the tabulated chord normal to the reference line,
-# the reading of AeroBeams.jl's later versions and of this model before the peers' convention was adopted; which
-# one Chiego's code used is not known) it comes to within about 1 % of 112 m/s. The scenario therefore takes
-# sea-level density **and** the normal reading, and calibrates the factor there (status words in the notes of
-# the `bwb.claim.sea_level.*` rows; a named scenario, not a finding about the thesis's model). Everything else is
-# as in the headline; the thesis's cases are flown again and every claim is read the same way.
+# the instability at 112 m/s. Under the default (the peers' section, chord streamwise) the factor cannot do it:
+# the sweep below stays near 131 m/s at best. Under the other chord reading (the tabulated chord normal to the
+# reference line, the reading of AeroBeams.jl's later versions; which one Chiego's code used is not known) it comes
+# to about 114 m/s, and no further: factors 3.25 to 5 all give 114.0-114.3 m/s (run in this investigation), 1.8-2 %
+# above 112 m/s, just outside the 1.5 % tolerance of `bwb.flutter_speed` (with the beam-normal section of the
+# earlier default this reading reached 113.1 m/s at factor 3.5, within it). The scenario therefore takes sea-level
+# density **and** the normal reading with the default section, and uses the factor of its sweep nearest 112 m/s
+# (status words in the notes of the `bwb.claim.sea_level.*` rows; a named scenario, not a finding about the
+# thesis's model). Everything else is as in the headline; the thesis's cases are flown again and every claim is
+# read the same way.
 
 # %%
 cal_sl = ff.calibrate_flat_bending(lambda f: build(f, SEA_LEVEL), sea_level_factors, target_instability_speed,
@@ -897,7 +926,7 @@ sl_status = ("calibrated" if cal_sl.bracketed else
 out.result("bwb.claim.sea_level.flat_bending_factor", factor_sl, "-",
            note=f"{sl_status}; swept {cal_sl.factors.min():g}-{cal_sl.factors.max():g}: speeds "
                 f"{np.nanmin(cal_sl.speeds):.1f}-{np.nanmax(cal_sl.speeds):.1f} m/s; with the streamwise chord "
-                f"{min(r[1] for r in stream_sl):.1f} m/s at best")
+                f"{np.nanmin([r[1] for r in stream_sl]):.1f} m/s at best")
 out.result("bwb.claim.sea_level.instability_speed", U_f_sl, "m/s",
            note=f"{sl_status}; the thesis's 112 m/s read under the sea-level hypothesis (bwb.flutter_speed, rel. "
                 f"tolerance 0.015): {100 * (U_f_sl / target_instability_speed - 1):+.1f} %")
@@ -1038,71 +1067,85 @@ print(f"total {time.perf_counter() - clock:.1f} s")
 
 # %% [markdown]
 # ## What the model says, plainly
-# * **The peers, same data.** Read as streamwise (AeroBeams.jl's reading in the versions whose documented example
-#   finds 132.5 m/s), the tabulated chord gives our baseline its sea-level instability at 131.5 m/s, 49.1 rad/s:
-#   0.8 % below AeroBeams.jl and 4.5 % below UM/NAST (137.7 m/s). Read normal to the reference line (AeroBeams.jl's
-#   later reading), 119.1 m/s, 0.8 % above that version's 118.1 m/s. So our model agrees with AeroBeams.jl to about
-#   1 % under either reading (table `peers_sea_level`): the 10-14 % gap of the earlier notebook to UM/NAST was the
-#   chord reading, not the aerodynamics. The 4.5 % that remains against UM/NAST is the swept section's formulation
-#   (section "The remaining gap to UM/NAST"): with AeroBeams.jl's (strips pitching about the flow-normal axis, streamwise
-#   coefficients) ours is 136.0 m/s and its trim matches UM/NAST's trim table (0.03 deg, 0.2 deg), and with UM/NAST's
-#   structural damping read off its own eigenvalue table, it crosses within UM/NAST's 135-140 m/s grid interval.
-#   The headline keeps the beam-normal strips of the thesis (its w frame): adopting the peers' section moves every
-#   calibration of this notebook, and is shown as the case `bwb.validation.sea_level_instability_speed.flow_normal`.
-#   Not explained: AeroBeams.jl's own 132.5 m/s, 2.6 % below ours with its own section formulation.
-# * **No 112 m/s instability at 6096 m.** With the streamwise reading the baseline's instability at 6096 m is at
-#   176.6 m/s, and the flat-bending factor moves it only within the calibration figure's range (a stiffer wing makes
-#   the 25-31 rad/s coupled first-bending/short-period mode critical instead); the calibration fails again
-#   (`bwb.flutter_speed` differs) and the headline uses the factor nearest the target. The thesis's 120 and 125 m/s
-#   are then far below our instability (pre-flutter), so its post-flutter claims are tested on the "scaled" runs
-#   and are `coincident` where they hold at the printed speeds (claims table).
-# * **The sea-level hypothesis.** Under the streamwise reading sea-level density does not bring the instability
-#   to 112 m/s either (about 129 m/s at best, figure `sea_level_calibration`); under the normal reading a factor
-#   3.5 puts it at 113.1 m/s (29.0 rad/s, the coupled first-bending/short-period mode), 0.9 % from 112 m/s. In that
-#   scenario 110 m/s is pre-flutter and 120, 125 m/s post-flutter, as in the thesis, and the claims table reads
-#   every claim in both scenarios. What the scenario bears out and the headline cannot: the bending modes stable at
-#   100 m/s and unstable at 120 and 125 m/s, the LQR holding the post-flutter aircraft in the 1-cos gust and without
-#   gust, the root moment and tip motion reduced at 90-125 m/s, the reduction growing with speed (best past
-#   flutter), the open loop unstable at 110 m/s (through the phugoid's real root). What it does not: the phugoid splits into two real roots, one
-#   unstable from about 90 m/s (table `sea_level_root_locus_summary`), so "phugoid and short period stable" fails
-#   and the open loop is unstable already at 90 m/s; the open loop at 120 m/s grows into a bounded oscillation and
-#   does not depart to -90 deg within 10 s; the LQR does not fail at 125 m/s (closed loop stable, nonlinear run
-#   held); the order-of-magnitude reductions appear only without gust (about 100x), not in the 1-cos (2.5x) or
-#   Dryden (1.6x) cases; the period counts differ (16 -> 2 at 110 m/s against 11 -> 5). So the sea-level
-#   hypothesis explains the thesis's stability boundary and its post-flutter story up to the failure at 125 m/s,
-#   not the failure itself nor the phugoid.
+# * **The peers, same data, and their convention adopted.** The default section is now the peers' (pitch about the
+#   flow-normal axis, streamwise chord and coefficients: AeroBeams.jl's basis W, the formulation UM/NAST's trim
+#   table shows; data file key `strip_section`). With it the baseline's sea-level instability is 136.0 m/s at
+#   48.1 rad/s (`bwb.validation.sea_level_instability_speed`): 1.2 % below UM/NAST's 137.7 m/s (47.5 rad/s) and
+#   2.6 % above AeroBeams.jl's 132.5 m/s, so the target "within 3 % of AeroBeams.jl" is met, narrowly; and its trim
+#   is UM/NAST's to 0.03 deg of angle of attack and 0.2 deg of elevon (table `peers_trim`). The beam-normal section
+#   of the earlier default (Chiego's w frame, the case `beam_normal`) gives 131.5 m/s: 0.8 % below AeroBeams.jl,
+#   4.5 % below UM/NAST, with a trim 0.15-0.4 deg and up to 1.1 deg off UM/NAST's; so the choice moves the validation
+#   point by 4.5 m/s, toward UM/NAST and away from AeroBeams.jl's own number. UM/NAST's structural damping (5e-4 s)
+#   is not adopted (section above): on the default it gives 136.6 m/s, 0.8 % below UM/NAST but 3.1 % above
+#   AeroBeams.jl, and read on UM/NAST's grid as its 137.7 m/s is, 137.4 m/s. Not explained: AeroBeams.jl's own
+#   132.5 m/s, 2.6 % below ours with its own formulation. With the chord read normal to the beam (AeroBeams' later
+#   reading, 118.1 m/s) the default section gives 124.2 m/s (+5.2 %) and the beam-normal one 119.1 m/s (+0.8 %);
+#   which section those later versions use was not checked.
+# * **No 112 m/s instability at 6096 m.** The default baseline's instability at 6096 m is at 180.9 m/s; over factors
+#   1-8 it stays within 159-191 m/s (lowest 159.0 m/s at factor 5, the 7.9 Hz mode at 49.7 rad/s; 157.9 m/s at 5.5
+#   in this investigation), so the calibration fails again (`bwb.flutter_speed` differs) and the headline uses
+#   factor 5, nearest the target (the beam-normal section gave factor 3, 166.2 m/s, a 29 rad/s coupled mode). The
+#   thesis's 120 and 125 m/s are far below it (pre-flutter): its post-flutter claims are tested on the "scaled"
+#   runs and are `coincident` where they hold at the printed speeds. With factor 5 the LQR with the thesis's weights
+#   does not alleviate the 1-cos gust: it swings the elevon to 18 deg and the root moment rises from 296 to
+#   1132 N m at 90 m/s (the linear model the same, 1089 N m), so the headline's 1-cos claims of reduced moment and
+#   tip motion now fail at 110 m/s too; the phugoid splits into a real pair and one root is unstable from
+#   120 m/s (`rigid_modes_stable` contradicted).
+# * **The sea-level hypothesis.** Under the default section sea-level density with the streamwise chord does not
+#   bring the instability near 112 m/s (131 m/s at best, figure `sea_level_calibration`); with the chord read
+#   normal it comes to 114.1 m/s at factor 3.5 (30.2 rad/s, the coupled first-bending/short-period mode) and no
+#   lower (114.0-114.3 m/s for factors 3.25-5 in this investigation): 1.9 % from 112 m/s, just outside the 1.5 %
+#   tolerance, so the scenario's calibration now differs (the beam-normal section reached 113.1 m/s). Its
+#   stability boundary still lies between 110 and 120 m/s, as the thesis's does, and the claims read as before:
+#   what the scenario bears out and the headline cannot: the bending modes stable at 100 m/s and unstable at 120
+#   and 125 m/s, the LQR holding the post-flutter aircraft in the 1-cos gust and without gust, the root moment and
+#   tip motion reduced at 90-120 m/s, the reduction growing with speed (best past flutter), the open loop unstable
+#   at 110 m/s (through the phugoid's real root). What it does not: the phugoid is unstable already at 90 m/s
+#   (table `sea_level_root_locus_summary`), so "phugoid and short period stable" fails; the open loop at 120 m/s
+#   does not depart to -90 deg within 10 s; the LQR does not fail at 125 m/s; the order-of-magnitude reductions
+#   appear only without gust (about 150x), not in the 1-cos (3.4x) or Dryden cases; the period counts differ
+#   (17 -> 2 at 110 m/s against 11 -> 5); and the Dryden runs at sea level (sigma_w 6 m/s at twice the density)
+#   leave the model's range within half a second, open and closed loop. The Dryden 120 m/s plunge no longer
+#   exceeds the 110 m/s one in either scenario. So the sea-level hypothesis explains the thesis's stability
+#   boundary and its post-flutter story up to the failure at 125 m/s, not the failure itself nor the phugoid.
 # * **The thesis's controller (eq. 2.26).** The LQR designed on the strains and strain rates alone (the structure
 #   clamped at the root, rigid body and inflow held) destabilises the free aircraft in both scenarios (tables
-#   `strain_only_diagnosis`): its most unstable root (+12 to +18 1/s) is the coupled first-bending/plunge/pitch
-#   mode at 26-31 rad/s; that root's motion lies mostly in the rigid-body velocities (55-75 % of the eigenvector) and
-#   the inflow (20-30 %), hardly in the strains the design saw; holding the rigid body removes all of the growth at
-#   6096 m (-0.17 1/s) and most at sea level (+3.9 against +17.2 1/s), holding the inflow none, and either the strain
-#   or the strain-rate columns alone destabilise. The path is the body's freedom: the elevon command computed from wing
-#   strains moves the body in plunge and pitch, which the clamped design model does not contain, and that motion
-#   feeds the strains back in phase. The full-state gain with the same weights stabilises every speed. Of the
-#   output-feedback designs on strains and strain rates, the LQ-optimal static gain (designed on the whole model)
-#   exists where the open loop is stable, at a cost within a fraction of a percent of the full-state LQR's (table
-#   `closed_loop`); it cannot be started where the open loop is unstable (the sea-level phugoid), and there the LQG
-#   (the full-state gain on a Kalman estimate from strain and strain-rate measurements) stabilises every speed.
+#   `strain_only_diagnosis`): its most unstable root (+16 to +20 1/s) is the coupled first-bending/plunge/pitch
+#   mode at 31-34 rad/s; that root's motion lies mostly in the rigid-body velocities (50-60 % of the eigenvector) and
+#   the inflow (30-35 %), hardly in the strains the design saw; holding the rigid body removes most of the growth
+#   (+1.7 to +4.5 1/s left), holding the inflow none, and either the strain or the strain-rate columns alone
+#   destabilise. The path is the body's freedom: the elevon command computed from wing strains moves the body in
+#   plunge and pitch, which the clamped design model does not contain, and that motion feeds the strains back in
+#   phase. The full-state gain with the same weights stabilises every speed. Of the output-feedback designs on
+#   strains and strain rates, the LQ-optimal static gain (designed on the whole model) is found in the headline at
+#   every speed (-0.006 to -0.007 1/s; at 120 and 125 m/s, where the open loop is weakly unstable, by continuation
+#   from the 110 m/s gain) but not in the sea-level scenario, whose open loop is unstable already at 110 m/s (the
+#   phugoid); there the LQG (the full-state gain on a Kalman estimate from strain and strain-rate measurements)
+#   stabilises every speed, as in the headline.
 # * **Gust responses, integration, the whole aircraft**: as the tables and figures above say; the round-off twins
-#   of the Dryden closed-loop runs part after the clipping bursts, so those time histories past the parting are one
-#   sample of a family (tables `round_off_twins`, `sea_level_round_off_twins`). The whole aircraft reproduces the
+#   of the headline's Dryden closed-loop runs part after the clipping bursts (the elevon command is clipped in
+#   50-86 % of the steps with factor 5), so those time histories past the parting are one sample of a family
+#   (table `round_off_twins`). The whole aircraft, with the same flow-normal strips on both halves, reproduces the
 #   half model's trim and eigenvalues to round-off; its lateral roots are predictions (the thesis flies symmetric
 #   cases only).
 
 # %%
-before = {"bwb.validation.sea_level_instability_speed": (119.094, "chord read normal (the earlier default)"),
-          "bwb.calibration.flat_bending_factor": (3.0, "same factor nearest the target"),
-          "bwb.flutter_speed": (142.614, "streamwise chord: smaller normal chord, less lift per unit length"),
-          "bwb.lqr.speed_110.closed_loop_max_real": (-0.159945, "other model (chord reading)")}
+before = {"bwb.validation.sea_level_instability_speed": (131.482, "the peers' section (flow-normal pitch axis, "
+                                                         "streamwise coefficients) instead of the beam-normal one"),
+          "bwb.validation.sea_level_instability_speed.chord_normal": (119.094, "the same reading of the chord with "
+                                                                      "the peers' section instead of the beam-normal"),
+          "bwb.calibration.flat_bending_factor": (3.0, "nearest the target of the wider sweep (1-8): the 7.9 Hz mode "
+                                                  "instead of the coupled 29 rad/s one is critical there"),
+          "bwb.flutter_speed": (166.200, "the peers' section; still out of reach of the factor (differs)"),
+          "bwb.calibration.instability_frequency": (29.095, "another critical mode at the nearest factor"),
+          "bwb.claim.sea_level.instability_speed": (113.068, "the peers' section: the factor reaches about 114 m/s, "
+                                                    "no longer within the 1.5 % tolerance (calibrated -> differs)"),
+          "bwb.claim.sea_level.flat_bending_factor": (3.5, "the nearest factor of the same sweep"),
+          "bwb.lqr.speed_110.closed_loop_max_real": (-0.149707, "other model (section, factor)"),
+          "bwb.lqr.speed_110.strain_only_max_real": (12.3369, "other model (section, factor)")}
 rows = [[rid, b, out.results[rid].value, why] for rid, (b, why) in before.items()]
-rows += [["bwb.claim.sea_level.flat_bending_factor (new scenario)", "", factor_sl,
-          "sea-level density and the normal chord reading, calibrated to 112 m/s"],
-         ["output feedback on strains, 110 m/s, max Re (new)", "", studies[110.0].row()[7],
-          "LQ-optimal static output feedback on strains and strain rates"],
-         ["LQG on strains, 110 m/s, max Re (new)", "", studies[110.0].row()[9], "LQG on strain measurements"]]
 out.table("what_moved", ["result", "before (previous version)", "now", "why"], rows,
-          caption="What moved in this version of the notebook, and why")
+          caption="What moved in this version of the notebook (the peers' section adopted by default), and why")
 
 # %%
 out.finish()

@@ -15,6 +15,11 @@ The inflow states obey A lambda_dot + (u_y / b) lambda = c (-a_z + u_y w_x + (b/
 rate of change of the 3/4-chord upwash drives them. The acceleration terms (a_z, a_wx from eps_ddot) go into the
 mass matrix (apparent mass) and into the inflow rows of the implicit first-order system, as eq. 2.18 does.
 
+FlowNormalStrips is the other formulation of a swept member's section, that of AeroBeams.jl (L. G. P. dos Santos,
+open Julia code) and, by its trim, of UM/NAST: the section pitches about the axis normal to the flight direction and
+its coefficients are the streamwise section's; a model file chooses it with ``strip_section: flow_normal``
+(:func:`model_from_dict`).
+
 Everything is complex-step safe, so linearisations are exact derivatives except where noted.
 """
 from __future__ import annotations
