@@ -1144,6 +1144,13 @@ before = {"bwb.validation.sea_level_instability_speed": (131.482, "the peers' se
           "bwb.lqr.speed_110.closed_loop_max_real": (-0.149707, "other model (section, factor)"),
           "bwb.lqr.speed_110.strain_only_max_real": (12.3369, "other model (section, factor)")}
 rows = [[rid, b, out.results[rid].value, why] for rid, (b, why) in before.items()]
+flipped = {"bwb.claim.discrete_110.root_moment_reduced": "calibrated",       # statuses of the previous version
+           "bwb.claim.discrete_110.tip_reduced": "calibrated",
+           "bwb.claim.rigid_modes_stable": "calibrated",
+           "bwb.claim.dryden_120.quicker_than_110": "coincident",
+           "bwb.claim.sea_level.dryden_120.quicker_than_110": "calibrated"}
+rows += [[cid, was, out.results[cid].status, "other model (section, factor): the claim's verdict moved"]
+         for cid, was in flipped.items()]
 out.table("what_moved", ["result", "before (previous version)", "now", "why"], rows,
           caption="What moved in this version of the notebook (the peers' section adopted by default), and why")
 
