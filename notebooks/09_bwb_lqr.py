@@ -1009,16 +1009,24 @@ print(f"sea level scenario: {len(cases_sl)} nonlinear runs; twins part at {parte
 # instability (120 and 125 m/s are pre-flutter there) is `coincident`. The thesis's numbers (periods, moments,
 # elevon) are read the same way in both scenarios (table `quantitative_claims_by_scenario`; the headline's are the
 # `bwb.*` results above, the scenario's `bwb.sea_level.*`, a scenario's numbers not being source results).
+# A claim read from the Dryden closed loops is read again with each run replaced by its round-off twin
+# (`thesis_cases.with_twins`); where the twin gives the other verdict, round-off decides it and our readings cannot:
+# such a claim is `not-reproducible`, its note giving both readings.
 
 # %%
 from aselib.pipeline.provenance import load_all_paper_values
 
 PAPER = load_all_paper_values(out.paper_dir)
 open_loop_max = lambda lins_: {U: float(bwa.largest_root(lin.A).real) for U, lin in lins_.items()}
-EVIDENCE = {"": (tc.claim_evidence(rl.speeds, rl.roots, studies, open_loop_max(lins), responses, sims, U_f,
-                                   departure_pitch_deg), U_f),
-            "sea_level.": (tc.claim_evidence(rl_sl.speeds, rl_sl.roots, studies_sl, open_loop_max(lins_sl),
-                                             responses_sl, sims_sl, U_f_sl, departure_pitch_deg), U_f_sl)}
+SCENARIO_READINGS = {"": (rl, studies, lins, responses, sims, U_f, dict(zip([U for U, _ in dryden_cl], twin_runs))),
+                     "sea_level.": (rl_sl, studies_sl, lins_sl, responses_sl, sims_sl, U_f_sl,
+                                    dict(zip([U for U, _ in twins_sl], twin_runs_sl)))}
+EVIDENCE, TWIN_EVIDENCE = {}, {}      # the claims read on the runs, and with the Dryden closed loops' round-off twins
+for prefix, (rl_, studies_, lins_, responses_, sims_, U_f_, twins_) in SCENARIO_READINGS.items():
+    read = lambda rs, ss: tc.claim_evidence(rl_.speeds, rl_.roots, studies_, open_loop_max(lins_), rs, ss, U_f_,
+                                            departure_pitch_deg)
+    EVIDENCE[prefix] = (read(responses_, sims_), U_f_)
+    TWIN_EVIDENCE[prefix] = read(*tc.with_twins(responses_, sims_, twins_))
 for prefix, (evidence, instability) in EVIDENCE.items():
     for name in CLAIM_NAMES:
         e, cid = evidence[name], f"bwb.claim.{prefix}{name}"
@@ -1028,7 +1036,14 @@ for prefix, (evidence, instability) in EVIDENCE.items():
         args = dict(values=e.values, grid=e.grid) if e.observed is None else dict(observed=e.observed)
         other_side = any(v in name for v in ("120", "125", "post_flutter")) and instability > 120.0
         holds = PAPER[cid].form.evaluate(args.get("values"), args.get("grid"), args.get("observed")).holds
-        if holds and not other_side:
+        twin = TWIN_EVIDENCE[prefix][name]
+        twin_holds = PAPER[cid].form.evaluate(twin.values, twin.grid, twin.observed).holds
+        if twin_holds != holds:   # the round-off twin gives the other verdict: our readings do not decide the claim
+            verdict = lambda h: "holds" if h else "fails"
+            out.claim(cid, status="not-reproducible",
+                      note=e.note + f"; round-off decides it: it {verdict(holds)} on the run and "
+                                    f"{verdict(twin_holds)} on its round-off twin ({twin.note})")
+        elif holds and not other_side:
             out.claim(cid, **args, note=e.note)
         elif holds:             # holds, but at a speed that is pre-flutter in this scenario: not evidence
             out.claim(cid, **args, status="coincident",

@@ -4,7 +4,7 @@
 # refers to Su and Cesnik [10]); the figures are absent from the text, so results are the claims of the prose (many
 # printed in words: 'seven', 'an order of magnitude', 'a tenth of a second').
 notebook: 09_bwb_lqr
-verdict: "With the peers' streamwise chord the sea-level instability (131.5 m/s) is within 1 % of AeroBeams.jl and 4.5 % of UM/NAST (the swept section's formulation accounts for that gap: 136.0 m/s with the peers' section, shown as a case), but the calibration to 112 m/s at 6096 m fails (166 m/s at best), so in the headline the thesis's post-flutter cases are pre-flutter and nearly every number differs; a second scenario (sea-level density, chord read normal) calibrated to 113 m/s fits the thesis's stability boundary and post-flutter story, not its phugoid or its 125 m/s failure; nothing is an independent reproduction."
+verdict: "With the peers' section of a swept member adopted by default (AeroBeams.jl's flow-normal pitch axis with the streamwise section's coefficients) the sea-level instability (136.0 m/s) is 2.6 % above AeroBeams.jl and 1.2 % below UM/NAST, but the calibration to 112 m/s at 6096 m fails (159 m/s at best), so in the headline the thesis's post-flutter cases are pre-flutter and nearly every number differs; a second scenario (sea-level density, chord read normal) reaches 114 m/s at best (differs, 1.9 % off) and fits the thesis's stability boundary and post-flutter story, not its phugoid, its 125 m/s failure or its Dryden claims; claims that round-off decides are not-reproducible; nothing is an independent reproduction."
 sources:
   thesis: 'P. A. Chiego, Vibration Control and Gust Alleviation of Highly Flexible Blended-Wing-Body Aircraft, M.S. thesis, The University of Alabama (committee chair W. Su)'
 entries:

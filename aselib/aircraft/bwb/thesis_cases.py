@@ -708,3 +708,39 @@ def claim_evidence(locus_speeds, locus_roots, studies: dict, open_loop: dict, re
                                                  "examined, or the open loop's lies above them")
     ev["rigid_states_no_benefit"] = Evidence(note="weights on the rigid-body states were not tried")
     return ev
+
+
+def with_twins(responses: dict, sims: dict, twins: dict) -> tuple[dict, dict]:
+    """The nonlinear readings of a scenario with each Dryden closed-loop run replaced by its round-off twin.
+
+    A claim read from a run whose twin parts from it (:func:`twin_gap`) is decided by round-off when the twin's
+    readings give the other verdict; evaluating :func:`claim_evidence` on these readings as well shows which
+    claims that is.
+
+    Parameters
+    ----------
+    responses : dict
+        (kind, speed) -> (open-loop, closed-loop) NonlinearResponse, as :func:`claim_evidence` takes them.
+    sims : dict
+        (kind, label, loop) -> NonlinearResponse, every case of :func:`thesis_cases`.
+    twins : dict
+        Speed (m/s) -> the twin NonlinearResponse of the Dryden closed-loop run at that speed.
+
+    Returns
+    -------
+    responses, sims : dict
+        Copies with ("dryden", speed) / ("dryden", speed, "cl") holding the twins; the other entries are the same
+        objects.
+
+    Raises
+    ------
+    KeyError
+        For a twin whose speed has no Dryden closed-loop run.
+    """
+    responses, sims = dict(responses), dict(sims)
+    for U, twin in twins.items():
+        if ("dryden", U, "cl") not in sims or ("dryden", U) not in responses:
+            raise KeyError(f"no Dryden closed-loop run at {U} m/s to replace by its twin")
+        sims[("dryden", U, "cl")] = twin
+        responses[("dryden", U)] = (responses[("dryden", U)][0], twin)
+    return responses, sims

@@ -88,6 +88,30 @@ def test_claim_evidence_reads_growth_rates_periods_and_checks():
     assert ev["rigid_states_no_benefit"].values is None and ev["rigid_states_no_benefit"].observed is None
 
 
+
+def test_with_twins_replaces_exactly_the_dryden_closed_loops_and_changes_their_claims():
+    from types import SimpleNamespace
+
+    from aselib.aircraft.bwb.thesis_cases import claim_evidence, with_twins
+
+    D = {(k, U): (Run(sine(7, 2.0), 300.0), Run(sine(3, 0.5), 100.0)) for k in ("discrete", "dryden")
+         for U in (90.0, 110.0, 120.0)}
+    sims = {(k, U, loop): D[(k, U)][loop == "cl"] for (k, U) in D for loop in ("ol", "cl")}
+    sims.update({("nogust", U, loop): Run(sine(1)) for U in (120, 125) for loop in ("ol", "cl")})
+    twin = Run(sine(3, 0.5), 1000.0)                    # a twin whose closed loop is 10x the open loop's moment
+    responses2, sims2 = with_twins(D, sims, {120.0: twin})
+    assert responses2[("dryden", 120.0)] == (D[("dryden", 120.0)][0], twin) and sims2[("dryden", 120.0, "cl")] is twin
+    assert all(responses2[k] is D[k] for k in D if k != ("dryden", 120.0))
+    assert all(sims2[k] is sims[k] for k in sims if k != ("dryden", 120.0, "cl"))
+    assert D[("dryden", 120.0)][1] is not twin and sims[("dryden", 120.0, "cl")] is not twin   # inputs untouched
+    roots = [np.array([-1.0 + 30j, -1.0 - 30j, -0.01 + 0.05j, -0.01 - 0.05j, -5.0])] * 2
+    studies = {U: SimpleNamespace(open_loop=-0.5, lqr=-0.2) for U in (110.0, 120.0, 125.0)}
+    read = lambda r, s: claim_evidence([100.0, 125.0], roots, studies, {90.0: -0.1}, r, s, np.nan, 60.0)
+    assert read(D, sims)["gust_profile_indifferent"].observed is True
+    assert read(responses2, sims2)["gust_profile_indifferent"].observed is False   # the twin's reading differs
+    with pytest.raises(KeyError, match="110"):
+        with_twins({}, {}, {110.0: twin})
+
 # --- the thesis's runs in parallel batches, their round-off twins, and the figure of one case -------------------
 from aselib.aircraft.bwb import flight as ff  # noqa: E402
 from aselib.aircraft.bwb.simulation import GustCase, round_off_twins, simulate  # noqa: E402
