@@ -86,7 +86,13 @@ command=${1:-}
 [ $# -gt 0 ] && shift
 case "$command" in
     regenerate) setup; compile_kernels; exec "$venv/bin/python" -m aselib.pipeline.reproduce "$@" ;;
-    test)       setup; compile_kernels; system_packages; exec "$venv/bin/python" -m pytest "$@" ;;
+    # one BLAS/OpenMP thread in the test process: the session regenerates the notebooks in two kernels beside the
+    # unit tests, and multi-threaded BLAS in several processes on two cores is many times slower than one thread each
+    test)       setup; compile_kernels; system_packages
+                for v in OMP_NUM_THREADS OPENBLAS_NUM_THREADS MKL_NUM_THREADS NUMBA_NUM_THREADS RAYON_NUM_THREADS; do
+                    export "$v=${!v:-1}"
+                done
+                exec "$venv/bin/python" -m pytest "$@" ;;
     book)       setup; system_packages; exec "$venv/bin/python" -m aselib.pipeline.book "$@" ;;
     setup)      setup; compile_kernels; system_packages ;;
     *) echo "usage: ./ase.sh regenerate [runner options] | test [pytest options] | book [--out DIR] | setup" >&2

@@ -42,7 +42,9 @@ def _where(_case):
     return os.getpid(), os.environ.get("OMP_NUM_THREADS"), os.environ.get("OPENBLAS_NUM_THREADS")
 
 
-def test_workers_are_separate_processes_with_one_blas_thread():
+def test_workers_are_separate_processes_with_one_blas_thread(monkeypatch):
+    monkeypatch.setenv("OMP_NUM_THREADS", "4")          # the workers set their own limit, whatever the parent's
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "4")
     found = map_cases(_where, range(4), workers=2)
     assert all(pid != os.getpid() for pid, _, _ in found)
     assert {(omp, blas) for _, omp, blas in found} == {("1", "1")}
