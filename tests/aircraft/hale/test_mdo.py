@@ -135,10 +135,11 @@ def test_bad_settings_are_refused():
 
 
 def test_unanalysable_start_raises_a_clear_error():
-    # a 4 mm spar wall everywhere: the gust point's aeroelastic solve does not converge (too flexible)
+    # a 3 mm spar wall everywhere (the lower bound): the manoeuvre point's aeroelastic solve does not converge (too
+    # flexible); a 4 mm wall became analysable when the three points began to trim together
     c = mdo.MDOConfig.from_file(num_y=7, n_twist_cp=2, n_thickness_cp=2)
     with pytest.raises(mdo.MDOError, match="too flexible"):
-        mdo.optimise(c, mdo.WingDesign(58.6, 1.0, np.zeros(2), np.full(2, 0.004)))
+        mdo.optimise(c, mdo.WingDesign(58.6, 1.0, np.zeros(2), np.full(2, 0.003)))
 
 
 def test_infeasible_problem_raises_infeasible_error():
