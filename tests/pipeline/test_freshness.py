@@ -178,3 +178,20 @@ def test_a_change_reexecutes_exactly_the_notebooks_that_read_it(tmp_path):
         os.utime(path, (1, 1))
     fresh = _runner(clone)
     assert _executed(fresh) == set() and "nothing to do" in fresh.stdout
+
+
+def test_the_committed_figures_are_current():
+    """Every notebook's committed outputs were made from this checkout's inputs: each `figures/NN_slug/inputs.json`
+    records the digests of the files its run read, and none of those files (source, aselib modules, data, ledger,
+    lock) has changed since. The regeneration test compares a fresh run with `figures/` only at portable tolerances
+    and would not notice an edit that moved no output beyond them; this one notices any edit made after the run."""
+    from aselib.pipeline.discovery import discover
+
+    digests = Digests(REPO_ROOT)
+    stale = {}
+    for notebook in discover(REPO_ROOT / "notebooks"):
+        reason = stale_reason(REPO_ROOT / "figures" / notebook.slug, notebook.path, {}, digests)
+        if reason is not None:
+            stale[notebook.slug] = reason
+    assert not stale, ("committed figures are not current (run ./ase.sh regenerate and commit figures/ and "
+                       f"REPRODUCTION.md): {stale}")
