@@ -301,3 +301,222 @@ def ancestor_sums(per_element, ancestors, out):
                 if ancestors[el, e2]:
                     acc += per_element[e2, i]
             out[el, i] = acc
+
+
+@njit(cache=True)
+def _coefficients_and_slopes(x, series, limit):
+    """The coefficients b, c, d, e of :func:`_coefficients` and their derivatives with respect to x = theta^2:
+    below `limit` the term-by-term derivative of the series, above it the closed forms b' = d - c/2, c' = -e,
+    d' = (c/2 - 2 d)/x, e' = (2 b - a)/(4 x^2) - 5 e/(2 x) (from a = sin t/t, ... differentiated in t = sqrt x)."""
+    if x.real < limit:
+        zero = 0.0 * x
+        b, c, d, e = zero, zero, zero, zero
+        b1, c1, d1, e1 = zero, zero, zero, zero
+        p = zero + 1.0
+        p1 = zero                       # d/dx x^j
+        for j in range(series.shape[0]):
+            b += series[j, 1] * p
+            c += series[j, 2] * p
+            d += series[j, 3] * p
+            e += series[j, 4] * p
+            b1 += series[j, 1] * p1
+            c1 += series[j, 2] * p1
+            d1 += series[j, 3] * p1
+            e1 += series[j, 4] * p1
+            p1 = (j + 1) * p
+            p = p * x
+        return b, c, d, e, b1, c1, d1, e1
+    a, b, c, d, e = _coefficients(x, series, limit)
+    return b, c, d, e, d - 0.5 * c, -e, (0.5 * c - 2.0 * d) / x, (2.0 * b - a) / (4.0 * x * x) - 2.5 * e / x
+
+
+@njit(cache=True)
+def _cross(a0, a1, a2, b0, b1, b2):
+    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+
+
+@njit(cache=True)
+def _cr(a, b):
+    """a x b of two 3-tuples."""
+    return _cross(a[0], a[1], a[2], b[0], b[1], b[2])
+
+
+@njit(cache=True)
+def _add(a, b, k):
+    """a + k b of two 3-tuples."""
+    return a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2]
+
+
+@njit(cache=True)
+def tangent_slope(xi, r, scale, series, limit, out):
+    """out (6) = D J_l(x)[y] y, the derivative of the SE(3) left Jacobian J_l(x) (:func:`_exp_and_tangent`) along
+    y, applied to y, at x = scale xi and y = scale S r (S r = (r_0, 0, 0, r_1, r_2, r_3): strain rates r as twist
+    components). With J_l = [[V, Q], [0, V]], x = (v, w), y = (u, o) and the coefficients b..e of theta^2 = w.w,
+    V = I + b W + c W^2 and Q = V^/2 + c (W V^ + V^ W + W V^ W) + d (W^2 V^ + V^ W^2 - 3 W V^ W)
+    + e (W V^ W^2 + W^2 V^ W): every matrix product differentiated by the product rule and applied to o or u as
+    cross products (the terms ending in O o vanish); the coefficients change by 2 (w.o) times their slopes."""
+    v = (scale * xi[0], scale * xi[1], scale * xi[2])
+    w = (scale * xi[3], scale * xi[4], scale * xi[5])
+    u = (scale * r[0], 0.0 * r[0], 0.0 * r[0])
+    o = (scale * r[1], scale * r[2], scale * r[3])
+    b, c, d, e, b1, c1, d1, e1 = _coefficients_and_slopes(w[0] * w[0] + w[1] * w[1] + w[2] * w[2], series, limit)
+    s = 2.0 * (w[0] * o[0] + w[1] * o[1] + w[2] * o[2])
+    wo = _cr(w, o)
+    wwo = _cr(w, wo)
+    owo = _cr(o, wo)
+    # the lower block: D(V o)[o] = s (b' W o + c' W^2 o) + c O W o
+    for i in range(3):
+        out[3 + i] = s * (b1 * wo[i] + c1 * wwo[i]) + c * owo[i]
+    # the upper block: D(V u)[o] + D(Q o)[(u, o)]
+    wu = _cr(w, u)
+    ou = _cr(o, u)
+    uo = _cr(u, o)
+    vo = _cr(v, o)
+    vwo = _cr(v, wo)
+    uwo = _cr(u, wo)
+    wvo = _cr(w, vo)
+    wvwo = _cr(w, vwo)
+    wuwo = _cr(w, uwo)
+    ovwo = _cr(o, vwo)
+    wwu = _cr(w, wu)
+    own = _add(_cr(o, wu), _cr(w, ou), 1.0)                                 # (O W + W O) u
+    a1 = _add(_add(wvo, vwo, 1.0), wvwo, 1.0)                               # (W V^ + V^ W + W V^ W) o
+    a2 = _add(_add(_cr(w, wvo), _cr(v, wwo), 1.0), wvwo, -3.0)              # (W^2 V^ + V^ W^2 - 3 W V^ W) o
+    vwwo = _cr(v, wwo)
+    a3 = _add(_cr(w, vwwo), _cr(w, wvwo), 1.0)                              # (W V^ W^2 + W^2 V^ W) o
+    b1v = _add(_add(_add(_add(_cr(o, vo), _cr(w, uo), 1.0), uwo, 1.0), ovwo, 1.0), wuwo, 1.0)
+    b2v = _add(_add(_add(_add(_cr(o, wvo), _cr(w, _cr(o, vo)), 1.0), _cr(w, _cr(w, uo)), 1.0), _cr(u, wwo), 1.0),
+               _cr(v, owo), 1.0)
+    b2v = _add(b2v, _add(ovwo, wuwo, 1.0), -3.0)
+    b3v = _add(_add(_cr(o, vwwo), _cr(w, _cr(u, wwo)), 1.0), _cr(w, _cr(v, owo)), 1.0)
+    b3v = _add(_add(b3v, _cr(o, wvwo), 1.0), _add(_cr(w, ovwo), _cr(w, wuwo), 1.0), 1.0)
+    for i in range(3):
+        out[i] = (s * (b1 * wu[i] + c1 * wwu[i]) + b * ou[i] + c * own[i] + 0.5 * uo[i]
+                  + s * (c1 * a1[i] + d1 * a2[i] + e1 * a3[i]) + c * b1v[i] + d * b2v[i] + e * b3v[i])
+
+
+@njit(cache=True)
+def _ad_times(V, X, out):
+    """out = ad_V X for twists ordered (v, w): (w x X_v + v x X_w, w x X_w)."""
+    a0, a1, a2 = _cross(V[3], V[4], V[5], X[0], X[1], X[2])
+    c0, c1, c2 = _cross(V[0], V[1], V[2], X[3], X[4], X[5])
+    d0, d1, d2 = _cross(V[3], V[4], V[5], X[3], X[4], X[5])
+    out[0], out[1], out[2] = a0 + c0, a1 + c1, a2 + c2
+    out[3], out[4], out[5] = d0, d1, d2
+
+
+@njit(cache=True)
+def twist_rate_bias(xi, elem_length, Ad_start, Zr, Vst, r_el, ancestors, st_elem, st_s, O, Adinv, eta, series,
+                    limit, dZr, dVst, bias):
+    """bias[k] (n_st, 6) = d/dtau J_k(eps + tau eps_dot) zeta at tau = 0 (J_dot zeta, the convective part of the
+    stations' accelerations), with zeta = (eps_dot, beta), from the frames and twists of one element and station
+    pass: xi, Ad_start (as :func:`element_frames`), Zr[e] = Z_e r_e, Vst = :func:`ancestor_sums` of Zr, r_el the
+    strain rates per element (n_el, 4), O and Adinv = Ad_{H_k^-1} of the stations, eta their twists J zeta.
+    dZr, dVst (n_el, 6) are scratch.
+
+    With V_k = Vst[e] + O_k r_e + beta the base-frame twist of station k (eta = Ad_{H_k^-1} V_k): the frame moves
+    by H^-1 dH = delta^, delta = Ad_{H_k^-1} (Vst[e] + O_k r_e) (eta without beta), so d Ad_{H^-1} = -ad_delta Ad_{H^-1};
+    a column block Z = L Ad_{H_start} J_l(L xi) S changes by ad_{Vst} Z (its start frame) plus
+    L Ad_{H_start} D J_l(L xi)[L S r] S (:func:`tangent_slope`), and likewise O. Hence
+    bias = -ad_delta eta + Ad_{H_k^-1} (sum over ancestors of dZ_e r_e + dO_k r_e): one vector pass instead of
+    the central difference of the twists, exact."""
+    n_el = xi.shape[0]
+    dt = bias.dtype
+    q = np.empty(6, dtype=dt)
+    t6 = np.empty(6, dtype=dt)
+    Or = np.empty(6, dtype=dt)
+    V = np.empty(6, dtype=dt)
+    dV = np.empty(6, dtype=dt)
+    delta = np.empty(6, dtype=dt)
+    for el in range(n_el):
+        tangent_slope(xi[el], r_el[el], elem_length[el], series, limit, q)
+        _ad_times(Vst[el], Zr[el], t6)
+        for i in range(6):
+            acc = t6[i]
+            for j in range(6):
+                acc += Ad_start[el, i, j] * q[j]
+            dZr[el, i] = acc
+    ancestor_sums(dZr, ancestors, dVst)
+    for k in range(st_elem.shape[0]):
+        el = st_elem[k]
+        for i in range(6):
+            acc = 0.0 * q[0]
+            for c in range(4):
+                acc += O[k, i, c] * r_el[el, c]
+            Or[i] = acc
+            V[i] = Vst[el, i] + acc
+        tangent_slope(xi[el], r_el[el], st_s[k], series, limit, q)
+        _ad_times(Vst[el], Or, t6)
+        for i in range(6):
+            acc = dVst[el, i] + t6[i]
+            for j in range(6):
+                acc += Ad_start[el, i, j] * q[j]
+            dV[i] = acc
+        for i in range(6):
+            acc = 0.0 * q[0]
+            for j in range(6):
+                acc += Adinv[k, i, j] * V[j]
+            delta[i] = acc
+        _ad_times(delta, eta[k], t6)
+        for i in range(6):
+            acc = -t6[i]
+            for j in range(6):
+                acc += Adinv[k, i, j] * dV[j]
+            bias[k, i] = acc
+
+
+@njit(cache=True)
+def station_twist_rates(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s,
+                        series, limit, eta_out, bias_out):
+    """Fill eta_out (B, n_st, 6) with the stations' twists J(eps) zeta (as :func:`station_twists`) and bias_out
+    (B, n_st, 6) with J_dot zeta = d/dtau J(eps + tau eps_dot) zeta (:func:`twist_rate_bias`), zeta the strain
+    rates `rates` (B, 4 n_el; eps_dot, zero for held strains) and the base twist `base_twist` (B, 6)."""
+    n_batch, n_el = eps.shape[0], elem_length.shape[0]
+    n_st = st_elem.shape[0]
+    dt = eta_out.dtype
+    xi = np.zeros((n_el, 6), dtype=dt)
+    H_start = np.zeros((n_el, 4, 4), dtype=dt)
+    H_end = np.zeros((n_el, 4, 4), dtype=dt)
+    Z = np.zeros((n_el, 6, 4), dtype=dt)
+    Zr = np.zeros((n_el, 6), dtype=dt)
+    r_el = np.zeros((n_el, 4), dtype=dt)
+    Vs = np.zeros((n_el, 6), dtype=dt)
+    dZr = np.zeros((n_el, 6), dtype=dt)
+    dVs = np.zeros((n_el, 6), dtype=dt)
+    E = np.zeros((4, 4), dtype=dt)
+    T = np.zeros((6, 6), dtype=dt)
+    AdT = np.zeros((6, 6), dtype=dt)
+    Ad_start = np.zeros((n_el, 6, 6), dtype=dt)
+    Adinv = np.zeros((n_st, 6, 6), dtype=dt)
+    Hs = np.zeros((4, 4), dtype=dt)
+    O = np.zeros((n_st, 6, 4), dtype=dt)
+    V = np.zeros(6, dtype=dt)
+    work = np.zeros((9, 3, 3), dtype=dt)
+    for bi in range(n_batch):
+        element_frames(eps[bi], elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start,
+                       Z, E, T, AdT, work)
+        for el in range(n_el):
+            for c in range(4):
+                r_el[el, c] = rates[bi, 4 * el + c]
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for c in range(4):
+                    acc += Z[el, i, c] * r_el[el, c]
+                Zr[el, i] = acc
+        ancestor_sums(Zr, ancestors, Vs)
+        for k in range(n_st):
+            el, s = st_elem[k], st_s[k]
+            station_frame(xi[el], s, H_start[el], Ad_start[el], series, limit, Hs, O[k], E, T, AdT, work)
+            for i in range(6):
+                acc = Vs[el, i] + base_twist[bi, i]
+                for c in range(4):
+                    acc += O[k, i, c] * r_el[el, c]
+                V[i] = acc
+            adjoint(Hs, Adinv[k], True, work[8])
+            for i in range(6):
+                acc = 0.0 * xi[0, 0]
+                for r in range(6):
+                    acc += Adinv[k, i, r] * V[r]
+                eta_out[bi, k, i] = acc
+        twist_rate_bias(xi, elem_length, Ad_start, Zr, Vs, r_el, ancestors, st_elem, st_s, O, Adinv, eta_out[bi],
+                        series, limit, dZr, dVs, bias_out[bi])

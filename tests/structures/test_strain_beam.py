@@ -319,6 +319,65 @@ def test_compiled_station_twists_equal_jacobian_times_rates(scale):
         np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
 
 
+@pytest.mark.parametrize("scale", [1e-5, 0.3, 0.99, 1.01, 2.5])
+def test_compiled_tangent_slope_is_the_derivative_of_the_left_jacobian(scale):
+    # D J_l(x)[y] y against the complex-step derivative of the numpy J_l, both branches of the coefficients
+    from aselib.structures import _strain_kernels, strain_beam
+    rng = np.random.default_rng(17)
+    xi = rng.normal(size=6)
+    xi[3:] *= scale / np.linalg.norm(xi[3:])
+    r = rng.normal(size=4)
+    y = np.r_[r[0], 0.0, 0.0, r[1:]]
+    length = 0.7
+    expected = (se3_left_jacobian(length * (xi + 1e-30j * y)).imag / 1e-30) @ (length * y)
+    got = np.empty(6)
+    _strain_kernels.tangent_slope(xi, r, length, strain_beam._KERNEL_SERIES, strain_beam._SERIES_LIMIT, got)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-13 * np.abs(expected).max())
+
+
+@pytest.mark.parametrize("scale", [0.05, 1.5])
+def test_compiled_twist_rate_bias_is_the_derivative_of_the_twists_along_the_rates(scale):
+    # station_twist_rates' J_dot zeta = d/dtau J(eps + tau eps_dot) zeta against the complex-step derivative of
+    # station_twists (exact to round-off), on the branched model, with a base twist (moved by the frames too)
+    from aselib.structures import _strain_kernels, strain_beam
+    beam = _kinked_model()
+    rng = np.random.default_rng(19)
+    eps = _strains(beam, scale, rng, (2,))
+    free = np.array([i for i in range(beam.n_strains) if i % 4 or i == 4])
+    rates = np.zeros((2, beam.n_strains))
+    rates[:, free] = rng.normal(size=(2, len(free)))
+    beta = np.zeros((2, 6))
+    beta[:, [1, 2, 3]] = rng.normal(size=(2, 3)) * [50.0, 5.0, 0.5]
+    args = (beam.elem_length, beam._parent, beam._parent_at_end)
+    tail = (beam._anc, beam.st_elem, beam.st_s, strain_beam._KERNEL_SERIES, strain_beam._SERIES_LIMIT)
+
+    def twists(e, dtype):
+        out = np.empty((2, beam.n_stations, 6), dtype=dtype)
+        _strain_kernels.station_twists(np.ascontiguousarray(e, dtype=dtype), rates.astype(dtype), beta.astype(dtype),
+                                       *args, beam.elem_G.astype(dtype), *tail, out)
+        return out
+
+    def rates_and_bias(e, dtype):
+        eta = np.empty((2, beam.n_stations, 6), dtype=dtype)
+        bias = np.empty_like(eta)
+        _strain_kernels.station_twist_rates(np.ascontiguousarray(e, dtype=dtype), rates.astype(dtype),
+                                            beta.astype(dtype), *args, beam.elem_G.astype(dtype), *tail, eta, bias)
+        return eta, bias
+
+    eta, bias = rates_and_bias(eps, float)
+    np.testing.assert_array_equal(eta, twists(eps, float))
+    expected = twists(eps + 1e-30j * rates, complex).imag / 1e-30
+    assert np.abs(expected).max() > 1e-2
+    np.testing.assert_allclose(bias, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+    # complex strains (a complex step through the residual): against the central difference of the twists
+    ec = eps + 1e-3j * rng.normal(size=eps.shape)
+    h = 1e-5
+    fd = (twists(ec + h * rates, complex) - twists(ec - h * rates, complex)) / (2 * h)
+    got = rates_and_bias(ec, complex)[1]
+    for part in (np.real, np.imag):
+        np.testing.assert_allclose(part(got), part(fd), rtol=0, atol=1e-8 * np.abs(fd).max())
+
+
 @pytest.mark.parametrize("kwargs, message", [
     (dict(free=[0, 0]), "distinct"),
     (dict(free=[-1]), "distinct"),

@@ -2,8 +2,10 @@
 
 One kernel evaluates, for a batch of states, everything the numpy reference
 (aselib.aircraft.bwb.flight.FlexibleAircraftBase.evaluate) does around the kinematics: the strain-rate derivative of
-the Jacobians (the same central difference along eps_dot, same step, taken of the station twists
-J(eps +- h eps_dot) zeta, aselib.structures._strain_kernels.station_twists, rather than of J), the mass matrix and the
+the Jacobians J_dot zeta (by default exactly, aselib.structures._strain_kernels.twist_rate_bias, from the frames and
+base-frame sums of the one element and station pass; or, as the reference, by the central difference along eps_dot
+with its step, taken of the station twists J(eps +- h eps_dot) zeta, aselib.structures._strain_kernels.station_twists,
+rather than of J), the mass matrix and the
 convective, gravity, elastic, damping and thrust terms (thesis eq. 2.6-2.7), the strip loads with Peters inflow
 (eq. 2.11-2.14, as aselib.aero.strip.StripAerodynamics.strip_wrench and inflow_forcing, with the pitch axis
 w_x + t w_y of aselib.aircraft.bwb.peers.FlowNormalStrips), the apparent mass, the solve for the accelerations and
@@ -17,7 +19,9 @@ assembled down the member tree: with C_e the sum of Mb_k over the stations of th
 inertia) and D_e the sum of Mb_k O_k over e's own stations, the block of elements a above e is Z_a^T (C_e Z_e + D_e),
 the diagonal block Z_e^T C_e Z_e + sum_k O_k^T Mb_k O_k, the rows of B are those of C_e Z_e + D_e and of the sum of
 all Mb_k; the generalised forces likewise from the station wrenches in B. Per station that is a 6x6 congruence
-and a few 6x4 products instead of the Gram product of up to 36 columns.
+and a few 6x4 products instead of the Gram product of up to 36 columns. The station twists J v of a vector of
+generalised rates (the twists eta = J zeta, the accelerations J z_dot at the strips) are one pass over the same
+base-frame sums (:func:`_stations_from_rates`).
 
 Written as scalar loops. Real and complex (complex-step Jacobians) states compile to separate specialisations,
 cached on disk by numba (cache=True). numba's cache is keyed by this file only: after a change of
@@ -31,7 +35,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from aselib.structures._strain_kernels import adjoint, ancestor_sums, element_frames, station_frame, station_twists
+from aselib.structures._strain_kernels import (adjoint, ancestor_sums, element_frames, station_frame, station_twists,
+                                               twist_rate_bias)
 
 
 @njit(cache=True)
@@ -64,6 +69,25 @@ def _station_twist(Adinv, Vst, O, r, base_vec, out):
         for j in range(6):
             acc += Adinv[i, j] * V[j]
         out[i] = acc
+
+
+@njit(cache=True)
+def _stations_from_rates(Z, Adinv, O, v, columns, ancestors, base, nf, st_elem, positions, Zr, r_el, Vst, bvec,
+                         out):
+    """out[i] = J_k v at the stations k = positions[i]: v = (strain rates of the free strains, base-frame twist
+    components) in generalised coordinates (nf strain columns, then the free components `base` of B's twist).
+    Leaves the pass's base-frame sums behind: Zr[e] = Z_e r_e, r_el[e] = r_e (the element's rates) and
+    Vst = their ancestor sums, bvec the base twist (6)."""
+    _element_rates(Z, v, columns, Z.shape[0], Zr, r_el)
+    ancestor_sums(Zr, ancestors, Vst)
+    for i in range(6):
+        bvec[i] = 0.0 * v[0]
+    for j in range(base.shape[0]):
+        bvec[base[j]] = v[nf + j]
+    for i in range(positions.shape[0]):
+        p = positions[i]
+        el = st_elem[p]
+        _station_twist(Adinv[p], Vst[el], O[p], r_el[el], bvec, out[i])
 
 
 @njit(cache=True)
@@ -197,7 +221,8 @@ def _mass_matrix(Adinv, O, Z, st_elem, mass_pos, Mb, strip_pos, Ma, ancestors, c
 def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, parent_at_end, G, ancestors,
                     st_elem, st_s, series, limit, columns, base, mass_pos, Mb, strip_pos, Ma,
                     K, C, thrust_row, thrust_input, g, strip_control, b, d, width, cla, cm0, cd0, cl_d, cm_d, cd_d,
-                    pitch_slope, rho, inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step, xdot, Q_out):
+                    pitch_slope, rho, inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step, analytic_jdot, xdot,
+                    Q_out):
     """Fill xdot (B, nx; all but the attitude-state entries) and Q_out (B, nf + n_rb) for states x (B, nx).
 
     up[bi] is the inertial vertical seen in B (third row of B's rotation); strip_control[j] is the column of u that
@@ -206,7 +231,9 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
     the beam-normal strips of aselib.aero.strip): its pitch rate, moment axis (m_x, t m_x, 0) and inflow forcing.
     Stations: the kinematics are computed at st_elem/st_s (the mass stations then the strips, as indexed by
     mass_pos and strip_pos); columns[i] is the generalised coordinate of strain i (-1: held), base the free twist
-    components of B (the last n_rb coordinates)."""
+    components of B (the last n_rb coordinates). The strain-rate term J_dot zeta: analytic_jdot True, exact
+    (aselib.structures._strain_kernels.twist_rate_bias); False, the reference's central difference with step
+    fd_step (the numpy residual's, to round-off)."""
     n_batch = x.shape[0]
     nf = free.shape[0]
     nz = nf + n_rb
@@ -236,6 +263,9 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
     Zr = np.zeros((n_el, 6), dtype=dt)
     r_el = np.zeros((n_el, 4), dtype=dt)
     Vst = np.zeros((n_el, 6), dtype=dt)
+    dZr = np.zeros((n_el, 6), dtype=dt)
+    dVst = np.zeros((n_el, 6), dtype=dt)
+    all_st = np.arange(n_st)
     Sel = np.zeros((n_el, 6, 6), dtype=dt)
     Cel = np.zeros((n_el, 6, 6), dtype=dt)
     Del = np.zeros((n_el, 6, 4), dtype=dt)
@@ -258,7 +288,7 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
     wr = np.empty(6, dtype=dt)
     ext = np.empty((ns, 6), dtype=dt)
     urel = np.empty((ns, 3), dtype=dt)
-    acc6 = np.empty(6, dtype=dt)
+    acc_strip = np.empty((ns, 6), dtype=dt)
     rl = np.empty(N, dtype=dt)
     col_base = nz - n_rb
     for bi in range(n_batch):
@@ -302,17 +332,14 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
             _mass_matrix(Adinv, O, Z, st_elem, mass_pos, Mb, strip_pos, Ma, ancestors, columns, base, n_rb, Sel, Cel,
                          Del, OOel, P, MA, Mh, MO, M)
         # the stations' twists eta = Ad^-1 (sum of ancestors' Z r + O r + beta)
-        _element_rates(Z, zeta, columns, n_el, Zr, r_el)
-        ancestor_sums(Zr, ancestors, Vst)
-        for i in range(6):
-            bvec[i] = zero
-        for j in range(n_rb):
-            bvec[base[j]] = zeta[nf + j]
-        for p in range(n_st):
-            el = st_elem[p]
-            _station_twist(Adinv[p], Vst[el], O[p], r_el[el], bvec, eta[p])
+        _stations_from_rates(Z, Adinv, O, zeta, columns, ancestors, base, nf, st_elem, all_st, Zr, r_el, Vst, bvec,
+                             eta)
         if same_zeta:
             pass                    # the strain-rate term of the member before
+        elif any_rate and analytic_jdot:
+            # d/dtau J(eps + tau eps_dot) zeta from this pass's frames and base-frame sums
+            twist_rate_bias(xi, elem_length, Ad_start, Zr, Vst, r_el, ancestors, st_elem, st_s, O, Adinv, eta,
+                            series, limit, dZr, dVst, bias)
         elif any_rate:
             # the reference's step: h |eps_dot| near fd_step, real (a complex step through here stays exact); the
             # central difference of J(eps +- h eps_dot) zeta is that of the station twists at eps +- h eps_dot
@@ -458,16 +485,11 @@ def flight_residual(x, u, wg, wgd, up, free, eps0, n_rb, elem_length, parent, pa
             xdot[bi, nf + j] = zd[j]
         # inflow: A lambda_dot = -(u_y / b) lambda + c (-a_z + u_y w_x + (b/2 - d) a_wx), the accelerations
         # J zd + ext at the strips from the same base-frame sums as the twists
-        _element_rates(Z, zd, columns, n_el, Zr, r_el)
-        ancestor_sums(Zr, ancestors, Vst)
-        for i in range(6):
-            bvec[i] = zero
-        for j in range(n_rb):
-            bvec[base[j]] = zd[nf + j]
+        _stations_from_rates(Z, Adinv, O, zd, columns, ancestors, base, nf, st_elem, strip_pos, Zr, r_el, Vst, bvec,
+                             acc_strip)
         for js in range(ns):
             p = strip_pos[js]
-            el = st_elem[p]
-            _station_twist(Adinv[p], Vst[el], O[p], r_el[el], bvec, acc6)
+            acc6 = acc_strip[js]
             tj = pitch_slope[js]
             a_z = ext[js, 2] + acc6[2]
             a_wx = ext[js, 3] + acc6[3] + tj * (ext[js, 4] + acc6[4])
@@ -543,7 +565,8 @@ def _loop_rhs(kind, att, beta0, Xa, k, rows, WG, WGD, UT, K, XT, nc, control_lim
     controls) and servo rates (cmd - delta) / tau with cmd = clip(-K (x - x_trim)), as simulate's rhs."""
     (free, eps0, n_rb, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series, limit, columns, base,
      mass_pos, Mb, strip_pos, Ma, Kmat, Cmat, thrust_row, thrust_input, g, strip_control, b, d, width, cla, cm0, cd0,
-     cl_d, cm_d, cd_d, pitch_slope, rho, inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step) = residual_args
+     cl_d, cm_d, cd_d, pitch_slope, rho, inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step,
+     analytic_jdot) = residual_args
     nb = rows.shape[0]
     nx = XT.shape[1]
     nu = UT.shape[1]
@@ -573,7 +596,7 @@ def _loop_rhs(kind, att, beta0, Xa, k, rows, WG, WGD, UT, K, XT, nc, control_lim
     flight_residual(X, U, wg, wgd, up, free, eps0, n_rb, elem_length, parent, parent_at_end, G, ancestors, st_elem,
                     st_s, series, limit, columns, base, mass_pos, Mb, strip_pos, Ma, Kmat, Cmat, thrust_row,
                     thrust_input, g, strip_control, b, d, width, cla, cm0, cd0, cl_d, cm_d, cd_d, pitch_slope, rho,
-                    inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step, xdot, Q)
+                    inflow_b, inflow_c, inflow_A_inv, lam_start, fd_step, analytic_jdot, xdot, Q)
     for j in range(nb):
         i = rows[j]
         _attitude_rates(kind, X[j], beta0, R[j], xdot[j], att)

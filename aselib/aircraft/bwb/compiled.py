@@ -32,6 +32,8 @@ from aselib.structures.strain_beam import COMPLEX_STEP
 
 #: the residual implementations aselib.aircraft.bwb.simulation.simulate can use
 RESIDUALS = ("compiled", "numpy")
+#: how CompiledResidual takes the strain-rate derivative of the Jacobians
+JDOT_METHODS = ("analytic", "central")
 
 
 class CompiledResidual:
@@ -41,18 +43,29 @@ class CompiledResidual:
     ----------
     model : aselib.aircraft.bwb.flight.FlexibleAircraftBase
         The model; its arrays are copied at construction (a later change of the model is not seen).
+    jdot : {"analytic", "central"}, optional
+        How the strain-rate derivative of the station Jacobians along the strain rates, J_dot zeta, is taken:
+        "analytic" (the default) exactly, from the directional derivative of the SE(3) left Jacobian
+        (aselib.structures._strain_kernels.twist_rate_bias: one vector pass over the frames already formed);
+        "central" by the numpy reference's central difference (two more kinematics passes; equal to the
+        reference to round-off). The two differ by the central difference's truncation and round-off, about
+        1e-10 of the convective terms.
 
     Raises
     ------
     TypeError
         If `model` is not a FlexibleAircraftBase.
+    ValueError
+        For an unknown `jdot`.
     NotImplementedError
         If the model's strips are of a kind the kernel does not implement (:func:`strip_pitch_slope`).
     """
 
-    def __init__(self, model: FlexibleAircraftBase):
+    def __init__(self, model: FlexibleAircraftBase, jdot: str = "analytic"):
         if not isinstance(model, FlexibleAircraftBase):
             raise TypeError(f"CompiledResidual needs a FlexibleAircraftBase model, got {type(model).__name__}")
+        if jdot not in JDOT_METHODS:
+            raise ValueError(f"jdot must be one of {JDOT_METHODS}, got {jdot!r}")
         self.model = model
         beam, aero = model.beam, model.aero
         pitch_slope = strip_pitch_slope(aero)
@@ -77,7 +90,7 @@ class CompiledResidual:
             b=aero.b, d=aero.d, width=aero.width, cla=aero.cla, cm0=aero.cm0, cd0=aero.cd0, cl_d=aero.cl_d,
             cm_d=aero.cm_d, cd_d=aero.cd_d, pitch_slope=pitch_slope, rho=float(model.rho), inflow_b=aero.inflow.b, inflow_c=aero.inflow.c,
             inflow_A_inv=np.ascontiguousarray(data["inflow_A_inv"]), lam_start=model.index["lam"].start,
-            fd_step=flight.FD_STEP)
+            fd_step=flight.FD_STEP, analytic_jdot=jdot == "analytic")
         self._G = {np.dtype(float): np.ascontiguousarray(beam.elem_G, dtype=float),
                    np.dtype(complex): np.ascontiguousarray(beam.elem_G, dtype=complex)}
         self._series = (strain_beam.KERNEL_SERIES, strain_beam.SERIES_LIMIT)
@@ -93,7 +106,7 @@ class CompiledResidual:
                 a["columns"], a["base"], a["mass_pos"], a["Mb"], a["strip_pos"], a["Ma"], a["K"], a["C"],
                 a["thrust_row"], a["thrust_input"], a["g"], a["strip_control"], a["b"], a["d"], a["width"], a["cla"],
                 a["cm0"], a["cd0"], a["cl_d"], a["cm_d"], a["cd_d"], a["pitch_slope"], a["rho"], a["inflow_b"],
-                a["inflow_c"], a["inflow_A_inv"], a["lam_start"], a["fd_step"])
+                a["inflow_c"], a["inflow_A_inv"], a["lam_start"], a["fd_step"], a["analytic_jdot"])
 
     @property
     def has_step_loop(self) -> bool:
@@ -189,7 +202,7 @@ class CompiledResidual:
             a["base"], a["mass_pos"], a["Mb"], a["strip_pos"], a["Ma"], a["K"], a["C"],
             a["thrust_row"], a["thrust_input"], a["g"], a["strip_control"], a["b"], a["d"], a["width"], a["cla"],
             a["cm0"], a["cd0"], a["cl_d"], a["cm_d"], a["cd_d"], a["pitch_slope"], a["rho"], a["inflow_b"], a["inflow_c"],
-            a["inflow_A_inv"], a["lam_start"], a["fd_step"], xdot, Q)
+            a["inflow_A_inv"], a["lam_start"], a["fd_step"], a["analytic_jdot"], xdot, Q)
         xdot[:, self._kinematic] = m.kinematic_rates(X, X[:, m.index["beta"]], Rb)
         return xdot, Q
 
@@ -318,6 +331,9 @@ def compile_kernels() -> float:
     res.evaluate(x, np.zeros(model.nu))
     res.evaluate(x + 1e-3, np.zeros(model.nu))                    # non-zero strain rates
     res.evaluate(x + 1e-30j, np.zeros(model.nu))
+    central = CompiledResidual(model, jdot="central")                  # the reference's central difference
+    central.evaluate(x + 1e-3, np.zeros(model.nu))
+    central.evaluate(x + 1e-30j, np.zeros(model.nu))
     # the step loop, with the argument types simulate passes (zero step matrices: the state stays put)
     n, na = 1, model.nx + model.nc
     X = np.concatenate([x, np.zeros(model.nc)])[None]

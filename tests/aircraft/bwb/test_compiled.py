@@ -41,16 +41,18 @@ def assert_round_off(a, b, rtol=1e-10):
     assert np.all(np.abs(a - b) <= rtol * scale), np.max(np.abs(a - b) / scale)
 
 
+@pytest.mark.parametrize("jdot", ["central", "analytic"])
 @pytest.mark.parametrize("rates", [True, False])
-def test_compiled_residual_matches_numpy_on_random_states(bwb, trim, rates):
+def test_compiled_residual_matches_numpy_on_random_states(bwb, trim, rates, jdot):
     rng = np.random.default_rng(3)
     X, U, wg, wgd = random_inputs(bwb, trim.x, trim.u, rng, 6, rates)
-    res = CompiledResidual(bwb)
+    res = CompiledResidual(bwb, jdot=jdot)
     xdot, Q = res.evaluate(X, U, wg, wgd)
     xdot_ref, Q_ref = bwb.evaluate(X, U, wg, wgd)
-    # with strain rates both take the strain-rate derivative of the Jacobians by the same central difference
-    # (step h |eps_dot| = 1e-6), the reference of J, the kernel of J zeta: its round-off, about 1e-16 / 1e-6 of
-    # the convective terms, is the agreement to expect; without rates the two agree to plain round-off, that of
+    # with strain rates and jdot="central" both take the strain-rate derivative of the Jacobians by the same
+    # central difference (step h |eps_dot| = 1e-6), the reference of J, the kernel of J zeta: its round-off, about
+    # 1e-16 / 1e-6 of the convective terms, is the agreement to expect (with the exact derivative, "analytic", the
+    # reference's own error is that round-off); without rates the two agree to plain round-off, that of
     # the mass matrix (assembled in another order: down the member tree) amplified by its condition number
     # (about 1e7 here) in the accelerations and inflow rates
     rtol = 1e-8 if rates else 1e-10
@@ -59,6 +61,32 @@ def test_compiled_residual_matches_numpy_on_random_states(bwb, trim, rates):
     # one state at a time gives the batch's rows (no coupling between batch members)
     one = res.evaluate(X[2], U[2], wg[2], wgd[2])[0]
     assert_round_off(one, xdot[2:3], 1e-13)
+
+
+@pytest.mark.parametrize("kind", ["real", "complex"])
+def test_the_exact_strain_rate_term_against_the_central_difference(bwb, trim, kind):
+    """The kernel's exact J_dot zeta (aselib.structures._strain_kernels.twist_rate_bias, tested there against a
+    complex-step derivative of the twists) against the central difference in the same kernel: their gap is the
+    difference's error, round-off (1e-16 / step of the twists, whose base-frame part is 110 m/s) at the
+    reference's step, least (6e-10 of Q here) near 1e-5, and its truncation error beyond, which falls with the
+    square of the step (a gap of another origin would not)."""
+    rng = np.random.default_rng(9)
+    X, U, wg, wgd = random_inputs(bwb, trim.x, trim.u, rng, 4)
+    X[:, bwb.index["qd"]] *= 20.0                   # strain rates large enough for the term to matter
+    if kind == "complex":
+        X = X + 1e-3j * rng.normal(size=X.shape)
+    exact = CompiledResidual(bwb).evaluate(X, U, wg, wgd)
+    gaps = {}
+    for step in (1e-5, 1e-4, 1e-3):
+        central = CompiledResidual(bwb, jdot="central")
+        central._args["fd_step"] = step
+        got = central.evaluate(X, U, wg, wgd)
+        gaps[step] = max(np.max(np.abs(part(a) - part(b)) / (np.max(np.abs(part(b)), axis=0) + 1e-300))
+                         for a, b in zip(exact, got) for part in ((np.real, np.imag) if kind == "complex" else (np.real,)))
+    assert gaps[1e-5] < 3e-9
+    assert 50 < gaps[1e-3] / gaps[1e-4] < 200, gaps
+    with pytest.raises(ValueError, match="jdot"):
+        CompiledResidual(bwb, jdot="forward")
 
 
 def test_compiled_residual_matches_numpy_for_complex_states(bwb, trim):
