@@ -1,11 +1,11 @@
 """Benchmark of the strain-based beam and strip aerodynamics (not a test): timings, ratios and hot spots.
 
-Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_strain_beam.py [--profile] [--quick]
+Run:  OMP_NUM_THREADS=1 .venv/bin/python benchmarks/09_strain_beam.py [--profile] [--quick [--case-seconds 10]]
 
 --quick (under 30 s): only the headline, notebook 09's BWB in one closed-loop Dryden case (110 m/s, the notebook's
-2.5 ms step, its first 2 s) with the compiled residual and step loop (aselib.aircraft.bwb.compiled) and with the
-numpy reference (Python step loop), same run, both after the kernels are loaded; the last line is
-`BWB one case at 2.5 ms: <number>x real time`.
+2.5 ms step, its first 2 s; --case-seconds 10 for the whole 10 s case) with the compiled residual and step loop
+(aselib.aircraft.bwb.compiled) and with the numpy reference (Python step loop), same run, both after the kernels
+are loaded; the last line is `BWB one case at 2.5 ms: <number>x real time`, from this process's CPU time.
 
 Times, on the Patil-Hodges-Cesnik HALE wing (16 m, 16 elements, 64 strains, 6 inflow states per strip):
   * the kinematics (frames and Jacobians at every station): the compiled kernel (aselib.structures._strain_kernels) against
@@ -30,7 +30,6 @@ import cProfile
 import io
 import os
 import pstats
-import sys
 import time
 
 import numpy as np
@@ -290,7 +289,17 @@ def quick(seconds: float = 2.0, profile: bool = False):
 
 
 if __name__ == "__main__":
-    if "--quick" in sys.argv:
-        quick(profile="--profile" in sys.argv)
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--quick", action="store_true",
+                        help="only the headline: one closed-loop Dryden case, compiled against numpy (under 30 s)")
+    parser.add_argument("--case-seconds", type=float, default=2.0,
+                        help="simulated seconds of the headline case with --quick (default 2; 10 is notebook 09's "
+                             "full case)")
+    parser.add_argument("--profile", action="store_true", help="print the top functions by internal time")
+    args = parser.parse_args()
+    if args.quick:
+        quick(args.case_seconds, profile=args.profile)
     else:
-        main(profile="--profile" in sys.argv)
+        main(profile=args.profile)
