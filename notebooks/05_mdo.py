@@ -252,7 +252,10 @@ out.result("mdo.check.spar_tip_deflection_rel_error", abs(spar.deflection_oas / 
            note=f"uniform tube, 10 kN tip load: OAS {spar.deflection_oas:.4f} m vs P L^3/(3EI)")
 
 # %%
-base = mdo.analyse(cfg_off)
+# the slide-65 wing is trimmed here and again as the start of optimisations with the same model (section 4): one
+# trim per distinct model, design and starting angles (aselib.aircraft.hale.mdo.StartTrims; the same results)
+trims = mdo.StartTrims()
+base = mdo.analyse(cfg_off, trims=trims)
 trim02 = fa.trim_aircraft(hale, 80.0, 2000.0)
 c = base.point("cruise")
 rows = [["angle of attack (from zero lift, OAS wing)", c.alpha_deg, "deg"],
@@ -318,8 +321,8 @@ def run_case(case):
     """One case of a wave: an optimisation, or a controller-in-the-loop fixed point."""
     kind, args = case
     if kind == "optimise":
-        return mdo.optimise_case(args)
-    return md.controller_in_the_loop(*args, gust=loop_gust, tol=loop_tol, max_iter=loop_max_iter)
+        return mdo.optimise_case(args, trims)
+    return md.controller_in_the_loop(*args, gust=loop_gust, tol=loop_tol, max_iter=loop_max_iter, trims=trims)
 
 
 # the free-planform loop starts from the baseline wing at r = 0.31 at both points: its first iterate is the

@@ -948,7 +948,94 @@ def trim_alphas(wp: WingProblem, tol: float = 1e-10, max_iter: int = 30) -> np.n
     return a1
 
 
-def analyse(cfg: MDOConfig, design: WingDesign | None = None) -> WingState:
+# settings only the optimiser reads (objective, which variables are free, bounds, SLSQP's options): two settings
+# that differ only in these build the same aerostructural model
+_DRIVER_ONLY = ("objective", "free_planform", "span_min", "span_max", "chord_scale_min", "chord_scale_max",
+                "twist_min", "twist_max", "thickness_min", "thickness_max", "optimizer_tol", "optimizer_maxiter")
+
+
+class StartTrims:
+    """Trimmed designs memoised by the aerostructural model's settings, the design and the starting angles.
+
+    Notebook 05 trims the same wing under the same model more than once: the slide-65 wing is analysed, then it
+    starts the OFF optimisation and the fixed-planform OFF optimisation (settings differing only in what the
+    optimiser reads, :data:`_DRIVER_ONLY`), and at r = 0.31 it starts both the controller loop's first optimisation
+    and the fixed-planform ON one. The trim (:func:`trim_alphas`, about five coupled solves of the three points) is
+    done once per distinct (model settings, design, starting angles); a repeat restores the converged model
+    (OpenMDAO's output, input and residual vectors) and returns a copy of the state, so what follows (the
+    optimiser's iterations from that point) is what a fresh trim would have given, bit for bit.
+
+    Attributes
+    ----------
+    trims : int
+        Trims computed (distinct keys).
+    hits : int
+        Trims restored from the memo.
+    """
+
+    def __init__(self):
+        self._memo: dict = {}
+        self.trims = 0
+        self.hits = 0
+
+    @staticmethod
+    def key(wp: WingProblem) -> tuple:
+        """The memo key of a problem set to its design and starting angles.
+
+        Parameters
+        ----------
+        wp : WingProblem
+            The problem (after :meth:`WingProblem.set_design`).
+
+        Returns
+        -------
+        tuple
+            The model's settings (the manoeuvre reduction as applied), the design variables and the angles.
+        """
+        cfg = wp.cfg
+        fields = {f: getattr(cfg, f) for f in cfg.__dataclass_fields__ if f not in _DRIVER_ONLY}
+        fields["maneuver_alleviation_reduction"] = cfg.maneuver_reduction
+        d = wp.design()
+        alphas = [float(wp.prob.get_val(f"alpha_{name}", units="deg")[0]) for name in POINTS]
+        return (tuple(sorted(fields.items())), float(d.span), float(d.chord_scale), tuple(np.ravel(d.twist_cp)),
+                tuple(np.ravel(d.thickness_cp)), tuple(alphas))
+
+    def trim(self, wp: WingProblem) -> WingState:
+        """Trim the problem (:func:`trim_alphas`) and return its state (:func:`collect_state`), or restore both.
+
+        Parameters
+        ----------
+        wp : WingProblem
+            The problem, set to its design and starting angles.
+
+        Returns
+        -------
+        WingState
+            The trimmed state (a copy when restored).
+        """
+        import copy
+
+        model = wp.prob.model
+
+        def vectors():                  # they exist after OpenMDAO's final set-up (a model run does it)
+            return model._outputs, model._inputs, model._residuals
+
+        key = self.key(wp)
+        if key in self._memo:
+            saved, state = self._memo[key]
+            wp.prob.final_setup()
+            for vec, values in zip(vectors(), saved):
+                vec.set_val(values)
+            self.hits += 1
+            return copy.deepcopy(state)
+        trim_alphas(wp)
+        state = collect_state(wp)
+        self._memo[key] = (tuple(vec.asarray(copy=True) for vec in vectors()), copy.deepcopy(state))
+        self.trims += 1
+        return state
+
+
+def analyse(cfg: MDOConfig, design: WingDesign | None = None, *, trims: StartTrims | None = None) -> WingState:
     """Trimmed aerostructural analysis of one design at the three points (the MDA of slide 73).
 
     Parameters
@@ -957,6 +1044,8 @@ def analyse(cfg: MDOConfig, design: WingDesign | None = None) -> WingState:
         The settings.
     design : WingDesign, optional
         The design; default the baseline.
+    trims : StartTrims, optional
+        A memo of trims to look in and add to. Default None (trim).
 
     Returns
     -------
@@ -965,6 +1054,8 @@ def analyse(cfg: MDOConfig, design: WingDesign | None = None) -> WingState:
     """
     wp = build_problem(cfg, driver=False)
     wp.set_design(design or baseline_design(cfg))
+    if trims is not None:
+        return trims.trim(wp)
     trim_alphas(wp)
     return collect_state(wp)
 
@@ -1095,7 +1186,8 @@ def _kkt(prob, active_tol: float = 1e-5):
     return float(np.linalg.norm(resid) / max(np.linalg.norm(grad_f), 1e-300)), dict(zip(names, lam)), names
 
 
-def optimise(cfg: MDOConfig, start: WingDesign | None = None, *, feasibility_tol: float = 1e-5) -> OptimizationResult:
+def optimise(cfg: MDOConfig, start: WingDesign | None = None, *, feasibility_tol: float = 1e-5,
+             trims: StartTrims | None = None) -> OptimizationResult:
     """SLSQP optimum of the wing (slide 66), from `start` (default: the baseline wing).
 
     Raises MDOError for a start outside the bounds or whose analysis fails, and MDOInfeasibleError when the
@@ -1109,6 +1201,8 @@ def optimise(cfg: MDOConfig, start: WingDesign | None = None, *, feasibility_tol
         The starting design; default the baseline.
     feasibility_tol : float, optional
         Largest scaled constraint violation accepted. Default 1e-5.
+    trims : StartTrims, optional
+        A memo of trimmed starts to look in and add to (the same optimum as without). Default None (trim).
 
     Returns
     -------
@@ -1129,8 +1223,11 @@ def optimise(cfg: MDOConfig, start: WingDesign | None = None, *, feasibility_tol
 
     wp = build_problem(cfg, driver=True)
     wp.set_design(start)
-    trim_alphas(wp)
-    start_state = collect_state(wp)
+    if trims is not None:
+        start_state = trims.trim(wp)
+    else:
+        trim_alphas(wp)
+        start_state = collect_state(wp)
     log = wp.prob.driver.log
     try:
         with warnings.catch_warnings():
@@ -1294,7 +1391,7 @@ def spar_tip_deflection(cfg: MDOConfig, tip_load: float = 1.0e4, wall: float = 0
 # --------------------------------------------------------------------------------------------------------------
 # independent optimisations as sweep cases
 # --------------------------------------------------------------------------------------------------------------
-def optimise_case(case: tuple) -> OptimizationResult:
+def optimise_case(case: tuple, trims: StartTrims | None = None) -> OptimizationResult:
     """One optimisation of a sweep: `case` = (settings, start), settings the keyword overrides of
     :meth:`MDOConfig.from_file`, start a WingDesign or None (the baseline wing).
 
@@ -1305,6 +1402,8 @@ def optimise_case(case: tuple) -> OptimizationResult:
     ----------
     case : tuple of (dict, WingDesign or None)
         The settings and the starting design.
+    trims : StartTrims, optional
+        A memo of trimmed starts (:func:`optimise`). Default None.
 
     Returns
     -------
@@ -1312,7 +1411,7 @@ def optimise_case(case: tuple) -> OptimizationResult:
         The optimum (:func:`optimise`).
     """
     settings, start = case
-    return optimise(MDOConfig.from_file(**settings), start)
+    return optimise(MDOConfig.from_file(**settings), start, trims=trims)
 
 
 # --------------------------------------------------------------------------------------------------------------

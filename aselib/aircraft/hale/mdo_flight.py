@@ -31,7 +31,7 @@ from aselib.aircraft.hale import norm_design as hd
 from aselib.control import norm_lmi
 from aselib.control.generalized_plant import GeneralizedPlant, unscale_gain
 from aselib.aircraft.hale.data import HaleData, load_aircraft_data
-from aselib.aircraft.hale.model import build_hale_model
+from aselib.aircraft.hale.model import HaleModelBuilds, build_hale_model
 from aselib.aircraft.hale.structure import HaleAircraft, make_hale_aircraft
 from aselib.aircraft.hale.mdo import MDOConfig, WingState
 from aselib.control.norm_checks import h2_state_feedback_riccati, riccati_coordinates
@@ -215,9 +215,8 @@ def fly_design(state: WingState, cfg: MDOConfig, weights: hd.HaleDesignWeights, 
     gains[CONTROLS_FIXED] = np.zeros_like(gains[LOAD_ALLEVIATION_OFF])
     feedback = {name: "state" for name in gains}
 
-    def simulation_model(V):
-        return build_hale_model(V, altitude, n_simulation_modes, "unified", aircraft=ac_sim, aero="jones",
-                                gust_delay=True)
+    # one build per speed: the cases at the design speed and the closed-loop poles there share it (each call a copy)
+    simulation_model = HaleModelBuilds(ac_sim, altitude, "unified", aero="jones", gust_delay=True)
 
     span = hd.spanwise_stress_modal(ac_sim)
     responses = hd.simulate_cases(simulation_model, gains, controllers.plant, weights, feedback, span, cases,
@@ -515,7 +514,7 @@ def fixed_point_step(r_hist, R_hist, lower: float = 0.0, upper: float = 0.95) ->
 
 
 def controller_in_the_loop(settings: dict, start, fly: dict, r0, *, gust: dict | None = None, tol: float = 0.01,
-                           max_iter: int = 4) -> ControllerLoop:
+                           max_iter: int = 4, trims=None) -> ControllerLoop:
     """Optimum and controllers to a fixed point: the manoeuvre (and gust) load reductions computed, not assumed.
 
     Slide 66 synthesises the controller inside the MDA for every candidate wing. Here the two alternate: (1) the
@@ -550,6 +549,9 @@ def controller_in_the_loop(settings: dict, start, fly: dict, r0, *, gust: dict |
         Tolerance on |R(r) - r|. Default 0.01.
     max_iter : int, optional
         Outer iterations at most. Default 4.
+    trims : aselib.aircraft.hale.mdo.StartTrims, optional
+        A memo of trimmed starting designs shared with other optimisations (the same optima as without). Default
+        None.
 
     Returns
     -------
@@ -584,7 +586,7 @@ def controller_in_the_loop(settings: dict, start, fly: dict, r0, *, gust: dict |
         if gust is not None:
             chosen["load_alleviation_reduction"] = float(r[1])
         cfg = mdo.MDOConfig.from_file(**settings, **chosen)
-        res = mdo.optimise(cfg, start)
+        res = mdo.optimise(cfg, start, trims=trims)
         flight = fly_design(res.state, cfg, **fly)
         R = [maneuver_load_reduction(flight.responses, speed)]
         if gust is not None:

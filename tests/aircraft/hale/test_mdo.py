@@ -1,5 +1,7 @@
 """Aerostructural MDO of the HALE wing (aselib.aircraft.hale.mdo, slides 65-77): OpenAeroStruct against hand checks, the optimum
 against its constraints, and clear errors for bad designs."""
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -167,6 +169,32 @@ def test_optimise_case_is_optimise_of_its_settings(small_optima):
     res = mdo.optimise_case((dict(num_y=7, n_twist_cp=2, n_thickness_cp=2, load_alleviation_reduction=0.4), None))
     assert res.state.power == ref.state.power
     np.testing.assert_array_equal(res.state.thickness, ref.state.thickness)
+
+
+def test_start_trims_restore_the_trim_and_give_the_fresh_optimum_bit_for_bit(small_optima):
+    """A start trimmed once under the same model (here analysed with settings that differ only in what the
+    optimiser reads) is restored, not trimmed again, and the optimisation from it is the fresh one bit for bit."""
+    c, ref = small_optima[0.0]
+    trims = mdo.StartTrims()
+    analysed = mdo.analyse(dataclasses.replace(c, objective="endurance_factor", free_planform=False,
+                                               optimizer_tol=1e-3), trims=trims)
+    res = mdo.optimise(c, trims=trims)
+    assert (trims.trims, trims.hits) == (1, 1)
+    for key in ("objective", "max_violation", "power"):
+        np.testing.assert_array_equal(res.history[key], ref.history[key])
+    assert (res.iterations, res.kkt_residual, res.max_violation) == (ref.iterations, ref.kkt_residual,
+                                                                     ref.max_violation)
+    np.testing.assert_array_equal(res.state.thickness, ref.state.thickness)
+    assert res.state.power == ref.state.power
+    assert res.start.power == ref.start.power == analysed.power
+    # the memo hands out copies
+    res.start.points["cruise"].vonmises[:] = 0.0
+    again = mdo.analyse(c, trims=trims)
+    np.testing.assert_array_equal(again.point("cruise").vonmises, analysed.point("cruise").vonmises)
+    # another model (a manoeuvre reduction) is trimmed anew
+    other = mdo.analyse(dataclasses.replace(c, maneuver_alleviation_reduction=0.3), trims=trims)
+    assert (trims.trims, trims.hits) == (2, 2)
+    assert other.point("maneuver").load_factor < analysed.point("maneuver").load_factor
 
 
 def test_corotational_check_linear_beam_matches_openaerostruct_and_stiffens(small_optima):
