@@ -1018,7 +1018,7 @@ class StartTrims:
         model = wp.prob.model
 
         def vectors():                  # they exist after OpenMDAO's final set-up (a model run does it)
-            return model._outputs, model._inputs, model._residuals
+            return tuple(model._vectors[kind]["nonlinear"] for kind in ("output", "input", "residual"))
 
         key = self.key(wp)
         if key in self._memo:
