@@ -6,7 +6,8 @@ run evaluates all three, ``aselib.aircraft.hale.mdo.trim_alphas``) against the s
 (a model run per step of each point, the former implementation), with the model runs each needs and their time
 ratio; (2) one outer iteration's controller designs besides the optimisation: notebook 04's two laws synthesised and
 the manoeuvre flown (``mdo_flight.fly_design``) and notebook 03's MPC designed and flown through the design gust
-(``mdo_flight.gust_load_reduction``). Not a timed test. ``--quick``: one repeat. Run:
+(``mdo_flight.gust_load_reduction``); and a start trim restored from ``mdo.StartTrims`` against trimming it
+again (process CPU time). Not a timed test. ``--quick``: one repeat. Run:
 .venv/bin/python benchmarks/05_mdo_loop.py [--quick]
 """
 import argparse
@@ -92,6 +93,18 @@ def main():
     t_alone = statistics.median(alone() for _ in range(repeat))
     print(f"trim, points together   {runs['together'][0]:3d} model runs  {t_together:7.2f} s")
     print(f"trim, point by point    {runs['alone'][0]:3d} model runs  {t_alone:7.2f} s")
+    # a start trimmed before under the same model (notebook 05: the slide-65 wing analysed, then starting the OFF
+    # and fixed-planform OFF optimisations) restored from mdo.StartTrims instead of trimmed again
+    trims = mdo.StartTrims()
+    t0 = time.process_time()
+    trims.trim(fresh(cfg))
+    t_trim = time.process_time() - t0
+    t0 = time.process_time()
+    trims.trim(fresh(cfg))
+    t_restore = time.process_time() - t0
+    print(f"start trim memoised (StartTrims): trimmed {t_trim:.2f} s CPU, restored {t_restore:.3f} s CPU (OpenMDAO's "
+          f"final set-up, which the trim does too): {t_trim / t_restore:.0f}x; notebook 05 restores 3 of its 16 start "
+          "trims")
     state = mdo.analyse(cfg)
     design04 = load_parameters(hd.DESIGN_FILE)
     dyn = load_parameters(mdo.DATA_FILE)
