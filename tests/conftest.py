@@ -5,6 +5,10 @@ edition built from it are by far the longest part of a session. When the collect
 in subprocesses as soon as the session is collected, and the tests that use them are run last: the unit tests run
 meanwhile, on the core the regeneration leaves idle (both its workers are busy only part of the time) and instead of
 after it. The `regenerated` and `book_built` fixtures wait for them.
+
+Set ``ASELIB_TESTS_NO_REGENERATION=1`` to run only the unit tests: the tests that need the regeneration (or the
+book built from it) are then deselected, and nothing starts in the background (for profiling the unit tests, or a
+quick check before the full session).
 """
 from __future__ import annotations
 
@@ -129,8 +133,16 @@ def _needs_book(item) -> bool:
     return "book_built" in getattr(item, "fixturenames", ())
 
 
+NO_REGENERATION_SWITCH = "ASELIB_TESTS_NO_REGENERATION"
+
+
 @pytest.hookimpl(trylast=True)
 def pytest_collection_modifyitems(config, items):
+    if os.environ.get(NO_REGENERATION_SWITCH, "") not in ("", "0"):
+        deselected = [item for item in items if _needs_regeneration(item)]
+        if deselected:
+            config.hook.pytest_deselected(items=deselected)
+            items[:] = [item for item in items if not _needs_regeneration(item)]
     # The tests that wait for the regeneration last (a stable sort: each group keeps its order).
     items.sort(key=_needs_regeneration)
 

@@ -83,9 +83,15 @@ def test_compiled_jacobians_match_the_numpy_linearisation(bwb, trim):
     assert np.array_equal(A, got[0]) and np.array_equal(B, got[1])
 
 
-def test_compiled_residual_of_the_whole_aircraft(trim):
+@pytest.fixture(scope="module")
+def whole_aircraft():
+    """The whole aircraft (six degrees of freedom) and its trim, shared by the tests of it (the trim takes 1.7 s)."""
     whole = FlexibleAircraft6DOF.from_yaml(MODEL, 6096.0, n_inflow=2, stiffness_damping=1e-4)
-    tr = whole.trim(100.0)
+    return whole, whole.trim(100.0)
+
+
+def test_compiled_residual_of_the_whole_aircraft(whole_aircraft):
+    whole, tr = whole_aircraft
     rng = np.random.default_rng(6)
     X, U, wg, wgd = random_inputs(whole, tr.x, tr.u, rng, 3)
     xdot, Q = CompiledResidual(whole).evaluate(X, U, wg, wgd)
@@ -100,10 +106,12 @@ def test_a_closed_loop_dryden_simulation_agrees_with_the_numpy_residual(bwb, tri
     t = np.arange(0.0, 0.3 + 1e-9, 0.0025)
     wg, wgd = ff.dryden_gust_inputs(bwb, trim, t, 6.0, 533.4, 9, smoothing_time=0.549 / 110.0)
     cases = [GustCase(lin, lqr, wg, wgd, name="dryden cl"), GustCase(lin, None, 2 * wg, 2 * wgd, name="ol")]
-    kw = dict(refresh_strain_closed_loop=0.002)           # some matrix refreshes on the way
+    # a few matrix refreshes on the way in both cases (5 each; the reference's refreshes linearise the numpy
+    # residual, about 0.1 s each: at 0.002 the closed loop refreshed at 102 of its 120 steps, for 14 s in all)
+    kw = dict(refresh_strain_closed_loop=0.02, refresh_strain=0.2)
     fast = simulate(bwb, cases, t, **kw)
     ref = simulate(bwb, cases, t, residual="numpy", **kw)
-    assert fast[0].jacobian_refreshes > 0
+    assert fast[0].jacobian_refreshes > 1 and fast[1].jacobian_refreshes > 1
     # the residuals' round-off (1e-10 of the convective terms, above) carried through 120 steps
     for a, b in zip(fast, ref):
         assert a.jacobian_refreshes == b.jacobian_refreshes
@@ -197,11 +205,10 @@ def test_the_compiled_step_loop_takes_the_python_loops_steps(bwb, trim):
         simulate(bwb, cases, t, step_loop="fortran")
 
 
-def test_the_compiled_step_loop_of_the_whole_aircraft():
+def test_the_compiled_step_loop_of_the_whole_aircraft(whole_aircraft):
     """The quaternion attitude of the compiled loop: the whole aircraft's open-loop gust response, compiled loop
     against the Python loop (both with the compiled residual)."""
-    whole = FlexibleAircraft6DOF.from_yaml(MODEL, 6096.0, n_inflow=2, stiffness_damping=1e-4)
-    tr = whole.trim(100.0)
+    whole, tr = whole_aircraft
     res = CompiledResidual(whole)
     assert res.has_step_loop
     lin = ff.LinearModel(*res.jacobians(tr.x, tr.u), tr, dict(whole.index))
