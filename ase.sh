@@ -22,6 +22,28 @@ find_python() {
     return 1
 }
 
+# The installer: uv (pinned and hash-checked in installer.lock; installed by the venv's own pip, beside the
+# environment, not in it) puts the locked packages in place several times faster than pip on a fresh machine; pip
+# installs the same lock, with the same hash checks, when uv cannot be had or fails, or with ASE_INSTALLER=pip.
+install_lock() {
+    if [ "${ASE_INSTALLER:-uv}" != pip ] &&
+       "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --require-hashes --no-deps \
+           --target "$venv/.installer" -r installer.lock 2> >(grep -v "^WARNING: Location" >&2) &&
+       UV_PYTHON_DOWNLOADS=never "$venv/.installer/bin/uv" pip install --quiet --python "$venv/bin/python" \
+           --require-hashes --no-deps --compile-bytecode --link-mode copy -r environment.lock &&
+       UV_PYTHON_DOWNLOADS=never "$venv/.installer/bin/uv" pip install --quiet --python "$venv/bin/python" \
+           --no-deps --no-build-isolation --link-mode copy -e .; then
+        return 0
+    fi
+    [ "${ASE_INSTALLER:-uv}" = pip ] || echo "uv did not install environment.lock: installing it with pip" >&2
+    rm -rf "$venv"
+    "$1" -m venv "$venv"
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --require-hashes --no-deps \
+        -r environment.lock 2> >(grep -v "^WARNING: Location" >&2)
+    # aselib itself, editable; its build backend (setuptools) comes from the lock, so no unpinned download.
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+}
+
 setup() {
     local want
     want=$(sha256sum environment.lock | cut -d' ' -f1)
@@ -33,10 +55,7 @@ setup() {
     echo "setting up $venv from environment.lock (hashes verified) ..." >&2
     rm -rf "$venv"
     "$python" -m venv "$venv"
-    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --require-hashes --no-deps \
-        -r environment.lock 2> >(grep -v "^WARNING: Location" >&2)
-    # aselib itself, editable; its build backend (setuptools) comes from the lock, so no unpinned download.
-    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+    install_lock "$python"
     echo "$want" > "$stamp"
 }
 
@@ -76,9 +95,14 @@ compile_kernels() {
     # shellcheck disable=SC2086
     want="$(sha256sum environment.lock $kernels | cut -d' ' -f1 | tr '\n' ' ')$(stat -c %Y $kernels | tr '\n' ' ')"
     if [ "$(cat "$venv/.kernels.stamp" 2>/dev/null)" != "$want" ]; then
+        # the MPC kernel is independent of the other two: it compiles in a second process meanwhile
+        local mpc failed=0
+        "$venv/bin/python" -m aselib.control.mpc & mpc=$!
         "$venv/bin/python" -m aselib.structures.compile_kernels &&
-            "$venv/bin/python" -m aselib.aircraft.bwb.compiled &&
-            "$venv/bin/python" -m aselib.control.mpc && echo "$want" > "$venv/.kernels.stamp"
+            "$venv/bin/python" -m aselib.aircraft.bwb.compiled || failed=1
+        wait "$mpc" || failed=1
+        [ "$failed" -eq 1 ] && return 1
+        echo "$want" > "$venv/.kernels.stamp"
     fi
 }
 
@@ -86,15 +110,18 @@ command=${1:-}
 [ $# -gt 0 ] && shift
 case "$command" in
     regenerate) setup; compile_kernels; exec "$venv/bin/python" -m aselib.pipeline.reproduce "$@" ;;
-    # one BLAS/OpenMP thread in the test process: the session regenerates the notebooks in two kernels beside the
-    # unit tests, and multi-threaded BLAS in several processes on two cores is many times slower than one thread each
-    test)       setup; compile_kernels; system_packages
+    # the Debian packages (when missing: apt-get's downloads) are installed while the environment is set up; one
+    # BLAS/OpenMP thread in the test process: the session regenerates the notebooks in two kernels beside the unit
+    # tests, and multi-threaded BLAS in several processes on two cores is many times slower than one thread each
+    test)       system_packages & packages=$!
+                setup; compile_kernels; wait "$packages"
                 for v in OMP_NUM_THREADS OPENBLAS_NUM_THREADS MKL_NUM_THREADS NUMBA_NUM_THREADS RAYON_NUM_THREADS; do
                     export "$v=${!v:-1}"
                 done
                 exec "$venv/bin/python" -m pytest "$@" ;;
     book)       setup; system_packages; exec "$venv/bin/python" -m aselib.pipeline.book "$@" ;;
-    setup)      setup; compile_kernels; system_packages ;;
+    setup)      system_packages & packages=$!
+                setup; compile_kernels; wait "$packages" ;;
     *) echo "usage: ./ase.sh regenerate [runner options] | test [pytest options] | book [--out DIR] | setup" >&2
        exit 2 ;;
 esac
