@@ -1026,6 +1026,28 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
 # ---------------------------------------------------------------------------------------------------------------
 # Stability sweeps
 # ---------------------------------------------------------------------------------------------------------------
+def open_loop_roots(model: FlexibleAircraftBase, trim: FlexibleTrim) -> np.ndarray:
+    """Eigenvalues of the state matrix A at a trim: ``model.linearize(trim).eigenvalues()`` without the gust
+    columns (B_w, B_wd), which the eigenvalues do not need. The columns of A are the same complex-step evaluations
+    (each row of a batched residual is its own state's), so A and its eigenvalues are those of `linearize` to the
+    last bit (tests).
+
+    Parameters
+    ----------
+    model : FlexibleAircraftBase
+        The aircraft.
+    trim : FlexibleTrim
+        The trim.
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The eigenvalues, 1/s.
+    """
+    A, _, _, _ = model.jacobians(trim.x, trim.u, gust=False)
+    return linalg.eigvals(A)
+
+
 @dataclass
 class RootLocus:
     """Trims and eigenvalues of the linear model along a speed sweep (:func:`root_locus`).
@@ -1071,7 +1093,7 @@ def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 
     t = trim_start
     for U in speeds:
         t = model.trim(U, start=t)
-        r = model.linearize(t).eigenvalues()
+        r = open_loop_roots(model, t)
         roots.append(r)
         trims.append(t)
         osc = np.abs(r.imag) > min_frequency
@@ -1105,15 +1127,20 @@ def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequ
     from scipy import optimize
 
     speeds = np.asarray(speeds, float)
-    trims = {}
+    # Every point is a trim from a given start, then the eigenvalues there. Brent's method starts from the
+    # bracket's ends, the upper one trimmed from the lower one's trim as on the grid, and returns a speed it has
+    # evaluated: those two points are looked up (the same trim from the same start), not computed again.
+    points = {}
 
     def growth(U, start):
-        t = model.trim(U, start=start)
-        r = model.linearize(t).eigenvalues()
-        osc = np.abs(r.imag) > min_frequency
-        i = int(np.argmax(np.where(osc, r.real, -np.inf)))
-        trims[U] = t
-        return float(r.real[i]), float(abs(r.imag[i])), t
+        key = (float(U), id(start))
+        if key not in points:
+            t = model.trim(U, start=start)
+            r = open_loop_roots(model, t)
+            osc = np.abs(r.imag) > min_frequency
+            i = int(np.argmax(np.where(osc, r.real, -np.inf)))
+            points[key] = float(r.real[i]), float(abs(r.imag[i])), t
+        return points[key]
 
     prev = None
     for U in speeds:

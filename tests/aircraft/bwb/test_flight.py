@@ -195,3 +195,52 @@ def test_calibration_takes_its_speeds_from_the_mapper_and_interpolates_the_targe
     np.testing.assert_array_equal(cal.frequencies, [31.0, 32.0, 33.0])
     far = calibrate_flat_bending(None, [1, 2, 3], 90.0, [100.0, 150.0], mapper=mapper)
     assert not far.bracketed and far.factor == 3.0
+
+
+def _reference_search(model, speeds, xtol, min_frequency=1.0):
+    """instability_speed_search as written before it reused points: every point a new trim and the full
+    linearisation (gust columns included), and the returned root evaluated once more."""
+    from scipy import optimize
+
+    def growth(U, start):
+        t = model.trim(U, start=start)
+        r = model.linearize(t).eigenvalues()
+        osc = np.abs(r.imag) > min_frequency
+        i = int(np.argmax(np.where(osc, r.real, -np.inf)))
+        return float(r.real[i]), float(abs(r.imag[i])), t
+
+    prev = None
+    for U in speeds:
+        g, w, t = growth(U, prev[2] if prev else None)
+        if g > 0:
+            lo, t_lo = prev[0], prev[2]
+            Uc = optimize.brentq(lambda s: growth(s, t_lo)[0], lo, U, xtol=xtol)
+            return float(Uc), growth(Uc, t_lo)[1]
+        prev = (U, g, t)
+    return float("nan"), float("nan")
+
+
+def test_open_loop_roots_are_the_linearisations_eigenvalues_to_the_last_bit(bwb, trim110):
+    """The eigenvalues without the gust columns: the same A (the same complex-step rows), so the same bits."""
+    from aselib.aircraft.bwb.flight import open_loop_roots
+
+    for trim in (trim110, bwb.trim(150.0, start=trim110)):
+        np.testing.assert_array_equal(open_loop_roots(bwb, trim), bwb.linearize(trim).eigenvalues())
+
+
+def test_instability_search_reuses_brents_root_and_equals_the_plain_search():
+    """The search looks up the points it has (the bracket's upper end, trimmed from the same start on the grid,
+    and the root Brent's method returns) instead of trimming there again: the same speed and frequency to the last
+    bit as the plain search, with two trims fewer (counted)."""
+    from aselib.aircraft.bwb.flight import instability_speed_search
+
+    model = SymmetricFlexibleAircraft.from_yaml(MODEL, 0.0, n_inflow=2, stiffness_damping=1e-4)
+    calls = []
+    trim = model.trim
+    model.trim = lambda U, start=None, **kw: calls.append(U) or trim(U, start=start, **kw)
+    found = instability_speed_search(model, [100.0, 125.0, 150.0], xtol=0.5)
+    n_new = len(calls)
+    calls.clear()
+    plain = _reference_search(model, [100.0, 125.0, 150.0], xtol=0.5)
+    assert np.isfinite(found[0]) and found == plain
+    assert n_new == len(calls) - 2
