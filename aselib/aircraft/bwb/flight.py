@@ -730,6 +730,13 @@ class FlexibleAircraftBase:
         gust=False only A and B are computed (Bw, Bwd returned as None): the refresh of the nonlinear simulation's
         iteration matrix.
 
+        The columns are evaluated in three groups, each in batches of at most `chunk`: the strains (each column its
+        own kinematics), the strain rates (one kinematics and the central difference of Jdot for the whole batch)
+        and the rest (body velocities, attitude, inflow, inputs, gusts: one kinematics, no Jdot). A mixed batch
+        would run every column through the Jdot difference and its own kinematics; since each row of the batched
+        residual is its own state's, the grouping changes only the cost (about half), not a bit of the result
+        (tests, against the columns in plain order).
+
         Parameters
         ----------
         x : array_like, shape (nx,)
@@ -748,20 +755,21 @@ class FlexibleAircraftBase:
         """
         x = np.asarray(x, float)
         u = np.asarray(u, float)
-        ns = self.ns
-        n_all = self.nx + self.nu + (2 * ns if gust else 0)
+        ns, nx, nu = self.ns, self.nx, self.nu
+        n_all = nx + nu + (2 * ns if gust else 0)
         base = np.concatenate([x, u, np.zeros(2 * ns)])
-        cols = []
-        for j0 in range(0, n_all, chunk):
-            j1 = min(n_all, j0 + chunk)
-            P = np.repeat(base[None].astype(complex), j1 - j0, axis=0)
-            P[np.arange(j1 - j0), np.arange(j0, j1)] += 1j * COMPLEX_STEP
-            a = self.nx
-            xd = self.evaluate(P[:, :a], P[:, a:a + self.nu], P[:, a + self.nu:a + self.nu + ns],
-                               P[:, a + self.nu + ns:])[0]
-            cols.append(xd.imag / COMPLEX_STEP)
-        D = np.concatenate(cols, axis=0).T
-        a, b = self.nx, self.nx + self.nu
+        strains, rates = np.arange(nx)[self.index["q"]], np.arange(nx)[self.index["qd"]]
+        rest = np.setdiff1d(np.arange(n_all), np.concatenate([strains, rates]))
+        D = np.empty((n_all, nx))
+        for cols in (strains, rates, rest):
+            for j0 in range(0, len(cols), chunk):
+                c = cols[j0:j0 + chunk]
+                P = np.repeat(base[None].astype(complex), len(c), axis=0)
+                P[np.arange(len(c)), c] += 1j * COMPLEX_STEP
+                xd = self.evaluate(P[:, :nx], P[:, nx:nx + nu], P[:, nx + nu:nx + nu + ns], P[:, nx + nu + ns:])[0]
+                D[c] = xd.imag / COMPLEX_STEP
+        D = D.T
+        a, b = nx, nx + nu
         if not gust:
             return D[:, :a], D[:, a:b], None, None
         return D[:, :a], D[:, a:b], D[:, b:b + ns], D[:, b + ns:]

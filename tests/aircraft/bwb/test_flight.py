@@ -244,3 +244,47 @@ def test_instability_search_reuses_brents_root_and_equals_the_plain_search():
     plain = _reference_search(model, [100.0, 125.0, 150.0], xtol=0.5)
     assert np.isfinite(found[0]) and found == plain
     assert n_new == len(calls) - 2
+
+
+def _plain_jacobians(model, x, u, gust, chunk=64):
+    """The complex-step Jacobians with the columns in their plain order (as jacobians evaluated them before it
+    grouped them by kind)."""
+    from aselib.structures.strain_beam import COMPLEX_STEP
+
+    nx, nu, ns = model.nx, model.nu, model.ns
+    n_all = nx + nu + (2 * ns if gust else 0)
+    base = np.concatenate([x, u, np.zeros(2 * ns)])
+    cols = []
+    for j0 in range(0, n_all, chunk):
+        j1 = min(n_all, j0 + chunk)
+        P = np.repeat(base[None].astype(complex), j1 - j0, axis=0)
+        P[np.arange(j1 - j0), np.arange(j0, j1)] += 1j * COMPLEX_STEP
+        cols.append(model.evaluate(P[:, :nx], P[:, nx:nx + nu], P[:, nx + nu:nx + nu + ns],
+                                   P[:, nx + nu + ns:])[0].imag / COMPLEX_STEP)
+    D = np.concatenate(cols, axis=0).T
+    return D[:, :nx], D[:, nx:nx + nu], D[:, nx + nu:nx + nu + ns], D[:, nx + nu + ns:]
+
+
+@pytest.mark.parametrize("which", ["half", "whole"])
+def test_jacobians_grouped_by_column_kind_equal_the_plain_order_to_the_last_bit(bwb, trim110, which):
+    """jacobians evaluates strain, strain-rate and other columns in separate batches (cheaper); each row of the
+    batched residual is its own state's, so A, B, Bw, Bwd equal those of the columns in plain order bit for bit,
+    at a trim and at a state with strain rates and body rates (the simulation's refreshes), half and whole
+    aircraft."""
+    from aselib.aircraft.bwb.whole_aircraft import FlexibleAircraft6DOF
+
+    if which == "half":
+        model, x, u = bwb, trim110.x, trim110.u
+    else:
+        model = FlexibleAircraft6DOF.from_yaml(MODEL, 6096.0, n_inflow=2, stiffness_damping=1e-4)
+        x = model.state(model.beam.eps0[model.free], 0.05, 100.0)
+        u = np.r_[np.full(model.nc, 0.02), 50.0]
+    moved = x + 1e-3 * np.random.default_rng(1).standard_normal(model.nx)
+    for state in (x, moved):
+        grouped = model.jacobians(state, u)
+        for got, want in zip(grouped, _plain_jacobians(model, state, u, gust=True)):
+            np.testing.assert_array_equal(got, want)
+        A, B, Bw, Bwd = model.jacobians(state, u, chunk=16, gust=False)
+        assert Bw is None and Bwd is None
+        np.testing.assert_array_equal(A, grouped[0])
+        np.testing.assert_array_equal(B, grouped[1])
