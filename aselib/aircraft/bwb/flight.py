@@ -537,15 +537,18 @@ class FlexibleAircraftBase:
         s = self._ms
         Mb = self._Mb
         Js, etas = Jf[:, s], eta[:, s]
+        # the station rows picked out are not contiguous: _gram and _project flatten them, which copies; one copy
+        # serves all three (the same values in the same layout as each copy was, so the same products)
+        Js_flat = np.ascontiguousarray(Js)
         Meta = (Mb @ etas[..., None])[..., 0]
         wrench = (Mb @ bias[:, s, :, None])[..., 0] - (np.swapaxes(ad_matrix(etas), -1, -2) @ Meta[..., None])[..., 0]
-        M = _gram(Js, Mb @ Js)
-        Q = -_project(Js, wrench)
+        M = _gram(Js_flat, Mb @ Js)
+        Q = -_project(Js_flat, wrench)
         # gravity in B, then in each station frame
         gB = -self.g * up
         R = H[:, s, :3, :3]
         gk = (np.swapaxes(R, -1, -2) @ gB[:, None, :, None])[..., 0]
-        Q = Q + _project(Js, (Mb[:, :, :3] @ gk[..., None])[..., 0])
+        Q = Q + _project(Js_flat, (Mb[:, :, :3] @ gk[..., None])[..., 0])
         # elastic and structural damping
         epsf = eps[:, self.free] - self.beam.eps0[self.free]
         Q[:, :nf] -= epsf @ self._K.T + qd @ self._C.T
@@ -555,6 +558,7 @@ class FlexibleAircraftBase:
         st = aero.stations
         Rst = H[:, st, :3, :3]
         Jst, etst = Jf[:, st], eta[:, st]
+        Jst_flat = np.ascontiguousarray(Jst)
         airB = wg[..., None] * up[:, None, :]          # R_B^T (0, 0, w_g)
         airdB = wgd[..., None] * up[:, None, :]
         urel = etst[..., :3] - (np.swapaxes(Rst, -1, -2) @ airB[..., None])[..., 0]
@@ -568,8 +572,8 @@ class FlexibleAircraftBase:
         extra[..., :3] = extra[..., :3] + cross(etst[..., 3:], etst[..., :3]) \
             - (np.swapaxes(Rst, -1, -2) @ airdB[..., None])[..., 0]
         W = W - (self.Ma @ extra[..., None])[..., 0]
-        Q = Q + _project(Jst, W)
-        Mtot = M + _gram(Jst, self.Ma @ Jst)
+        Q = Q + _project(Jst_flat, W)
+        Mtot = M + _gram(Jst_flat, self.Ma @ Jst)
         zd = np.linalg.solve(Mtot, Q[..., None])[..., 0]         # LAPACK gesv: no condition estimate per call
         acc = (Jst @ zd[:, None, :, None])[..., 0] + extra
         force = aero.inflow_forcing(urel, wrel, acc[..., 2], acc[..., 3] + self._pitch_axis_slope * acc[..., 4])
