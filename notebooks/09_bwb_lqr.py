@@ -406,7 +406,7 @@ grid = [U for U in PEER.speeds if 125.0 <= U <= 145.0]
 growth, start = [], None
 for U in grid:
     start = um_like.trim(U, start=start)
-    r = um_like.linearize(start).eigenvalues()
+    r = ff.open_loop_roots(um_like, start)
     growth.append(float(r.real[(np.abs(r.imag) > 40.0) & (np.abs(r.imag) < 60.0)].max()))
 ours_grid = peers.crossing_bracket(grid, growth)
 out.result("bwb.validation.gap.umnast_grid_crossing", ours_grid.speed, "m/s",
@@ -530,7 +530,8 @@ trim_difference = max(abs(whole_trim.theta / half_trim.theta - 1), abs(whole_tri
 out.result("bwb.whole.speed_90.trim_difference", residual_bound(trim_difference), "-",
            note="largest relative difference of body angle, thrust, elevons and strains from the half model's trim "
                 "(as the bound 1e-9 when below it: round-off)")
-eig_half = model.linearize(half_trim).eigenvalues()
+lins = {90.0: model.linearize(half_trim)}           # the half model's linearisation at 90 m/s, used again below
+eig_half = lins[90.0].eigenvalues()
 whole_lin = whole.linearize(whole_trim)
 eig_whole = whole_lin.eigenvalues()
 match = bwa.match_eigenvalues(eig_half, eig_whole, rtol=1e-6)
@@ -634,10 +635,10 @@ out.table("root_locus_summary", ["speed (m/s)", "max Re slow roots (1/s)", "phug
 
 # %%
 max_el = np.radians(bryson_max_elevon_deg)
-lins, lqrs, rows = {}, {}, []
+lqrs, rows = {}, []
 for U in sorted(set(lqr_speeds) | set(gust_speeds)):
-    tr = trims[U] if U in trims else model.trim(U, start=trims[110.0])
-    lins[U] = model.linearize(tr)
+    if U not in lins:
+        lins[U] = model.linearize(trims[U] if U in trims else model.trim(U, start=trims[110.0]))
     lqrs[U] = ff.strain_lqr(lins[U], bryson_max_strain, bryson_max_strain_rate, max_el, q_weight=q_weight)
 studies, start = {}, None
 for U in lqr_speeds:          # the output-feedback design at each speed starts from the one before (continuation)

@@ -394,7 +394,7 @@ class ClosedLoopStudy:
 
 
 def output_feedback_design(lin: LinearModel, max_strain: float, max_strain_rate: float, max_control: float,
-                           q_weight: float = 1.0, F0=None, max_iterations: int = 40):
+                           q_weight: float = 1.0, F0=None, max_iterations: int = 40, full=None):
     """LQ-optimal static output feedback u = -F (strains, strain rates) on the whole linear model (altitude left
     out), with the weights of strain_lqr (Bryson's rule on strains and strain rates, R on the control surfaces) and
     unit initial-state covariance.
@@ -415,6 +415,9 @@ def output_feedback_design(lin: LinearModel, max_strain: float, max_strain_rate:
         Stabilising start, shape (n_controls, 2 nf); default zero (needs a stable open loop).
     max_iterations : int, optional
         Iteration limit of the descent. Default 40.
+    full : aselib.aircraft.bwb.flight.StrainLQR, optional
+        The full-state design of `strain_lqr` with these bounds and `q_weight` (its Q and R are the weights), when
+        the caller has it; computed here by default.
 
     Returns
     -------
@@ -423,7 +426,8 @@ def output_feedback_design(lin: LinearModel, max_strain: float, max_strain_rate:
     K : numpy.ndarray, shape (n_controls, n)
         The gain embedded in the state vector (zero outside strains and strain rates), u = -K x.
     """
-    full = strain_lqr(lin, max_strain, max_strain_rate, max_control, q_weight=q_weight)
+    if full is None:
+        full = strain_lqr(lin, max_strain, max_strain_rate, max_control, q_weight=q_weight)
     ix = lin.index
     nf = ix["q"].stop
     n = lin.A.shape[0]
@@ -541,7 +545,7 @@ def closed_loop_study(lin: LinearModel, max_strain: float, max_strain_rate: floa
         try:
             sof, sof_K = output_feedback_design(lin, max_strain, max_strain_rate, max_control, q_weight,
                                                 F0=None if output_feedback_start is None
-                                                else np.asarray(output_feedback_start)[:, :2 * nf])
+                                                else np.asarray(output_feedback_start)[:, :2 * nf], full=full)
             sof_re, sof_ratio = mx(lin.A - Bc @ sof_K), sof.cost / sof.state_feedback_cost
         except OutputFeedbackError:
             pass

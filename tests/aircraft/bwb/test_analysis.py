@@ -54,6 +54,21 @@ def test_output_feedback_on_strains_is_stable_and_costs_at_least_the_state_feedb
     assert st.lqg is not None and st.lqg < 0
 
 
+
+def test_closed_loop_study_reuses_its_full_state_design_in_the_output_feedback(study_110):
+    """The study hands its full-state design to the output-feedback design instead of solving the same Riccati
+    equation again: the output feedback equals the one designed from scratch to the last bit, and a design with
+    other weights handed in gives another gain (so the one handed in is the one used)."""
+    from aselib.aircraft.bwb.analysis import output_feedback_design
+    from aselib.aircraft.bwb.flight import strain_lqr
+
+    lin, st = study_110
+    _, alone = output_feedback_design(lin, 0.01, 0.1, np.radians(10.0))
+    np.testing.assert_array_equal(st.output_feedback_gain, alone)
+    other = strain_lqr(lin, 0.01, 0.1, np.radians(5.0))
+    _, moved = output_feedback_design(lin, 0.01, 0.1, np.radians(10.0), full=other)
+    assert not np.allclose(moved, alone)
+
 def test_sorted_roots_do_not_depend_on_the_order_given():
     rng = np.random.default_rng(3)
     r = np.concatenate([[-0.1 + 2j, -0.1 - 2j, -3.0, 0.0, -0.01 + 0.1j, -0.01 - 0.1j], rng.normal(size=6) * (1 + 1j)])
