@@ -11,7 +11,10 @@ are simulated
   * in the notebook's 4 batches, one after another in this process (the cost of the split alone),
   * in the same 4 batches over `--workers` processes (default 2) through aselib.pipeline.sweep.map_cases (the
     notebook's way now: aselib.aircraft.bwb.thesis_cases.simulate_parallel),
-and the responses are checked identical to the last bit. The last line is the headline ratio. It means something
+and the responses are checked identical to the last bit. Before that, the linearisations at the trims (the
+stability sweeps' and trims' main cost) with the complex-step columns grouped by kind (the default) against the
+plain order, checked identical and timed as process CPU time (best of 3). The last line is the headline ratio.
+It means something
 only on an otherwise idle machine: where other jobs keep the cores busy, more processes gain nothing (measured
 on the shared 2-core machine, 2 s runs: 1.15x with 4 batches at a load average of 1.8, 0.89x with 2 batches at
 2.1; quick runs 0.26-0.28x at 4-5, where the start of the worker processes, 3-5 s, dominates).
@@ -53,6 +56,24 @@ def main() -> None:
     cases += [tc.twin_case(model, c, 1e-12) for (kind, _, loop), c in zip(keys, cases)
               if kind == "dryden" and loop == "cl"]
     options = dict(control_limit=np.radians(30.0), actuator_time=0.02, on_divergence="stop")
+
+    def cpu_best(func, repeat=3):
+        best = np.inf
+        for _ in range(repeat):
+            c0 = time.process_time()
+            func()
+            best = min(best, time.process_time() - c0)
+        return best
+
+    trims = [lin.trim for lin in lins.values()]
+    for trim in trims:
+        for a, b in zip(model.jacobians(trim.x, trim.u), model.jacobians(trim.x, trim.u, grouped=False)):
+            if not np.array_equal(a, b):
+                raise SystemExit("the grouped Jacobian columns differ from the plain order")
+    t_grouped = cpu_best(lambda: [model.jacobians(tr.x, tr.u) for tr in trims])
+    t_plain = cpu_best(lambda: [model.jacobians(tr.x, tr.u, grouped=False) for tr in trims])
+    print(f"BWB linearisation at {len(trims)} trims: grouped columns {t_grouped:.2f} s CPU, plain order "
+          f"{t_plain:.2f} s: {t_plain / t_grouped:.2f}x (identical)")
 
     c0 = time.perf_counter()
     one = fsim.simulate(model, cases, t, **options)

@@ -729,7 +729,7 @@ class FlexibleAircraftBase:
                     self.state(z[:nf], theta, speed), u, float(np.linalg.norm(r)), it)
 
     # -- linearisation ------------------------------------------------------------------------------------------
-    def jacobians(self, x, u, chunk: int = 64, gust: bool = True):
+    def jacobians(self, x, u, chunk: int = 64, gust: bool = True, grouped: bool = True):
         """(A, B, Bw, Bwd) = d x_dot / d (x, u, w_g, w_g_dot) at (x, u, 0, 0) by complex step (exact). With
         gust=False only A and B are computed (Bw, Bwd returned as None): the refresh of the nonlinear simulation's
         iteration matrix.
@@ -739,7 +739,7 @@ class FlexibleAircraftBase:
         and the rest (body velocities, attitude, inflow, inputs, gusts: one kinematics, no Jdot). A mixed batch
         would run every column through the Jdot difference and its own kinematics; since each row of the batched
         residual is its own state's, the grouping changes only the cost (about half), not a bit of the result
-        (tests, against the columns in plain order).
+        (tests, against the columns in plain order, ``grouped=False``, the reference).
 
         Parameters
         ----------
@@ -751,6 +751,8 @@ class FlexibleAircraftBase:
             Columns evaluated per batch. Default 64.
         gust : bool, optional
             Compute Bw and Bwd too. Default True.
+        grouped : bool, optional
+            Evaluate the columns grouped by kind (default) or in plain order (the reference).
 
         Returns
         -------
@@ -765,7 +767,7 @@ class FlexibleAircraftBase:
         strains, rates = np.arange(nx)[self.index["q"]], np.arange(nx)[self.index["qd"]]
         rest = np.setdiff1d(np.arange(n_all), np.concatenate([strains, rates]))
         D = np.empty((n_all, nx))
-        for cols in (strains, rates, rest):
+        for cols in (strains, rates, rest) if grouped else (np.arange(n_all),):
             for j0 in range(0, len(cols), chunk):
                 c = cols[j0:j0 + chunk]
                 P = np.repeat(base[None].astype(complex), len(c), axis=0)

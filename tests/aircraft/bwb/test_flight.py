@@ -246,29 +246,11 @@ def test_instability_search_reuses_brents_root_and_equals_the_plain_search():
     assert n_new == len(calls) - 2
 
 
-def _plain_jacobians(model, x, u, gust, chunk=64):
-    """The complex-step Jacobians with the columns in their plain order (as jacobians evaluated them before it
-    grouped them by kind)."""
-    from aselib.structures.strain_beam import COMPLEX_STEP
-
-    nx, nu, ns = model.nx, model.nu, model.ns
-    n_all = nx + nu + (2 * ns if gust else 0)
-    base = np.concatenate([x, u, np.zeros(2 * ns)])
-    cols = []
-    for j0 in range(0, n_all, chunk):
-        j1 = min(n_all, j0 + chunk)
-        P = np.repeat(base[None].astype(complex), j1 - j0, axis=0)
-        P[np.arange(j1 - j0), np.arange(j0, j1)] += 1j * COMPLEX_STEP
-        cols.append(model.evaluate(P[:, :nx], P[:, nx:nx + nu], P[:, nx + nu:nx + nu + ns],
-                                   P[:, nx + nu + ns:])[0].imag / COMPLEX_STEP)
-    D = np.concatenate(cols, axis=0).T
-    return D[:, :nx], D[:, nx:nx + nu], D[:, nx + nu:nx + nu + ns], D[:, nx + nu + ns:]
-
-
 @pytest.mark.parametrize("which", ["half", "whole"])
 def test_jacobians_grouped_by_column_kind_equal_the_plain_order_to_the_last_bit(bwb, trim110, which):
     """jacobians evaluates strain, strain-rate and other columns in separate batches (cheaper); each row of the
-    batched residual is its own state's, so A, B, Bw, Bwd equal those of the columns in plain order bit for bit,
+    batched residual is its own state's, so A, B, Bw, Bwd equal those of the columns in plain order (the
+    reference, grouped=False: batches of consecutive columns, as before the grouping) bit for bit,
     at a trim and at a state with strain rates and body rates (the simulation's refreshes), half and whole
     aircraft."""
     from aselib.aircraft.bwb.whole_aircraft import FlexibleAircraft6DOF
@@ -282,7 +264,7 @@ def test_jacobians_grouped_by_column_kind_equal_the_plain_order_to_the_last_bit(
     moved = x + 1e-3 * np.random.default_rng(1).standard_normal(model.nx)
     for state in (x, moved):
         grouped = model.jacobians(state, u)
-        for got, want in zip(grouped, _plain_jacobians(model, state, u, gust=True)):
+        for got, want in zip(grouped, model.jacobians(state, u, grouped=False)):
             np.testing.assert_array_equal(got, want)
         A, B, Bw, Bwd = model.jacobians(state, u, chunk=16, gust=False)
         assert Bw is None and Bwd is None
