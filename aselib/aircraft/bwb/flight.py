@@ -537,15 +537,18 @@ class FlexibleAircraftBase:
         s = self._ms
         Mb = self._Mb
         Js, etas = Jf[:, s], eta[:, s]
+        # the station rows picked out are not contiguous: _gram and _project flatten them, which copies; one copy
+        # serves all three (the same values in the same layout as each copy was, so the same products)
+        Js_flat = np.ascontiguousarray(Js)
         Meta = (Mb @ etas[..., None])[..., 0]
         wrench = (Mb @ bias[:, s, :, None])[..., 0] - (np.swapaxes(ad_matrix(etas), -1, -2) @ Meta[..., None])[..., 0]
-        M = _gram(Js, Mb @ Js)
-        Q = -_project(Js, wrench)
+        M = _gram(Js_flat, Mb @ Js)
+        Q = -_project(Js_flat, wrench)
         # gravity in B, then in each station frame
         gB = -self.g * up
         R = H[:, s, :3, :3]
         gk = (np.swapaxes(R, -1, -2) @ gB[:, None, :, None])[..., 0]
-        Q = Q + _project(Js, (Mb[:, :, :3] @ gk[..., None])[..., 0])
+        Q = Q + _project(Js_flat, (Mb[:, :, :3] @ gk[..., None])[..., 0])
         # elastic and structural damping
         epsf = eps[:, self.free] - self.beam.eps0[self.free]
         Q[:, :nf] -= epsf @ self._K.T + qd @ self._C.T
@@ -555,6 +558,7 @@ class FlexibleAircraftBase:
         st = aero.stations
         Rst = H[:, st, :3, :3]
         Jst, etst = Jf[:, st], eta[:, st]
+        Jst_flat = np.ascontiguousarray(Jst)
         airB = wg[..., None] * up[:, None, :]          # R_B^T (0, 0, w_g)
         airdB = wgd[..., None] * up[:, None, :]
         urel = etst[..., :3] - (np.swapaxes(Rst, -1, -2) @ airB[..., None])[..., 0]
@@ -568,8 +572,8 @@ class FlexibleAircraftBase:
         extra[..., :3] = extra[..., :3] + cross(etst[..., 3:], etst[..., :3]) \
             - (np.swapaxes(Rst, -1, -2) @ airdB[..., None])[..., 0]
         W = W - (self.Ma @ extra[..., None])[..., 0]
-        Q = Q + _project(Jst, W)
-        Mtot = M + _gram(Jst, self.Ma @ Jst)
+        Q = Q + _project(Jst_flat, W)
+        Mtot = M + _gram(Jst_flat, self.Ma @ Jst)
         zd = np.linalg.solve(Mtot, Q[..., None])[..., 0]         # LAPACK gesv: no condition estimate per call
         acc = (Jst @ zd[:, None, :, None])[..., 0] + extra
         force = aero.inflow_forcing(urel, wrel, acc[..., 2], acc[..., 3] + self._pitch_axis_slope * acc[..., 4])
@@ -725,10 +729,17 @@ class FlexibleAircraftBase:
                     self.state(z[:nf], theta, speed), u, float(np.linalg.norm(r)), it)
 
     # -- linearisation ------------------------------------------------------------------------------------------
-    def jacobians(self, x, u, chunk: int = 64, gust: bool = True):
+    def jacobians(self, x, u, chunk: int = 64, gust: bool = True, grouped: bool = True):
         """(A, B, Bw, Bwd) = d x_dot / d (x, u, w_g, w_g_dot) at (x, u, 0, 0) by complex step (exact). With
         gust=False only A and B are computed (Bw, Bwd returned as None): the refresh of the nonlinear simulation's
         iteration matrix.
+
+        The columns are evaluated in three groups, each in batches of at most `chunk`: the strains (each column its
+        own kinematics), the strain rates (one kinematics and the central difference of Jdot for the whole batch)
+        and the rest (body velocities, attitude, inflow, inputs, gusts: one kinematics, no Jdot). A mixed batch
+        would run every column through the Jdot difference and its own kinematics; since each row of the batched
+        residual is its own state's, the grouping changes only the cost (about half), not a bit of the result
+        (tests, against the columns in plain order, ``grouped=False``, the reference).
 
         Parameters
         ----------
@@ -740,6 +751,8 @@ class FlexibleAircraftBase:
             Columns evaluated per batch. Default 64.
         gust : bool, optional
             Compute Bw and Bwd too. Default True.
+        grouped : bool, optional
+            Evaluate the columns grouped by kind (default) or in plain order (the reference).
 
         Returns
         -------
@@ -748,20 +761,21 @@ class FlexibleAircraftBase:
         """
         x = np.asarray(x, float)
         u = np.asarray(u, float)
-        ns = self.ns
-        n_all = self.nx + self.nu + (2 * ns if gust else 0)
+        ns, nx, nu = self.ns, self.nx, self.nu
+        n_all = nx + nu + (2 * ns if gust else 0)
         base = np.concatenate([x, u, np.zeros(2 * ns)])
-        cols = []
-        for j0 in range(0, n_all, chunk):
-            j1 = min(n_all, j0 + chunk)
-            P = np.repeat(base[None].astype(complex), j1 - j0, axis=0)
-            P[np.arange(j1 - j0), np.arange(j0, j1)] += 1j * COMPLEX_STEP
-            a = self.nx
-            xd = self.evaluate(P[:, :a], P[:, a:a + self.nu], P[:, a + self.nu:a + self.nu + ns],
-                               P[:, a + self.nu + ns:])[0]
-            cols.append(xd.imag / COMPLEX_STEP)
-        D = np.concatenate(cols, axis=0).T
-        a, b = self.nx, self.nx + self.nu
+        strains, rates = np.arange(nx)[self.index["q"]], np.arange(nx)[self.index["qd"]]
+        rest = np.setdiff1d(np.arange(n_all), np.concatenate([strains, rates]))
+        D = np.empty((n_all, nx))
+        for cols in (strains, rates, rest) if grouped else (np.arange(n_all),):
+            for j0 in range(0, len(cols), chunk):
+                c = cols[j0:j0 + chunk]
+                P = np.repeat(base[None].astype(complex), len(c), axis=0)
+                P[np.arange(len(c)), c] += 1j * COMPLEX_STEP
+                xd = self.evaluate(P[:, :nx], P[:, nx:nx + nu], P[:, nx + nu:nx + nu + ns], P[:, nx + nu + ns:])[0]
+                D[c] = xd.imag / COMPLEX_STEP
+        D = D.T
+        a, b = nx, nx + nu
         if not gust:
             return D[:, :a], D[:, a:b], None, None
         return D[:, :a], D[:, a:b], D[:, b:b + ns], D[:, b + ns:]
@@ -1026,6 +1040,28 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
 # ---------------------------------------------------------------------------------------------------------------
 # Stability sweeps
 # ---------------------------------------------------------------------------------------------------------------
+def open_loop_roots(model: FlexibleAircraftBase, trim: FlexibleTrim) -> np.ndarray:
+    """Eigenvalues of the state matrix A at a trim: ``model.linearize(trim).eigenvalues()`` without the gust
+    columns (B_w, B_wd), which the eigenvalues do not need. The columns of A are the same complex-step evaluations
+    (each row of a batched residual is its own state's), so A and its eigenvalues are those of `linearize` to the
+    last bit (tests).
+
+    Parameters
+    ----------
+    model : FlexibleAircraftBase
+        The aircraft.
+    trim : FlexibleTrim
+        The trim.
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The eigenvalues, 1/s.
+    """
+    A, _, _, _ = model.jacobians(trim.x, trim.u, gust=False)
+    return linalg.eigvals(A)
+
+
 @dataclass
 class RootLocus:
     """Trims and eigenvalues of the linear model along a speed sweep (:func:`root_locus`).
@@ -1071,7 +1107,7 @@ def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 
     t = trim_start
     for U in speeds:
         t = model.trim(U, start=t)
-        r = model.linearize(t).eigenvalues()
+        r = open_loop_roots(model, t)
         roots.append(r)
         trims.append(t)
         osc = np.abs(r.imag) > min_frequency
@@ -1105,15 +1141,20 @@ def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequ
     from scipy import optimize
 
     speeds = np.asarray(speeds, float)
-    trims = {}
+    # Every point is a trim from a given start, then the eigenvalues there. Brent's method starts from the
+    # bracket's ends, the upper one trimmed from the lower one's trim as on the grid, and returns a speed it has
+    # evaluated: those two points are looked up (the same trim from the same start), not computed again.
+    points = {}
 
     def growth(U, start):
-        t = model.trim(U, start=start)
-        r = model.linearize(t).eigenvalues()
-        osc = np.abs(r.imag) > min_frequency
-        i = int(np.argmax(np.where(osc, r.real, -np.inf)))
-        trims[U] = t
-        return float(r.real[i]), float(abs(r.imag[i])), t
+        key = (float(U), id(start))
+        if key not in points:
+            t = model.trim(U, start=start)
+            r = open_loop_roots(model, t)
+            osc = np.abs(r.imag) > min_frequency
+            i = int(np.argmax(np.where(osc, r.real, -np.inf)))
+            points[key] = float(r.real[i]), float(abs(r.imag[i])), t
+        return points[key]
 
     prev = None
     for U in speeds:
