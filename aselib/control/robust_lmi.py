@@ -676,11 +676,11 @@ def closed_loop_growth_rates(family, K, mus) -> np.ndarray:
     numpy.ndarray
         One growth rate per damage degree, 1/s (negative: every mode decays).
     """
-    rates = []
-    for mu in np.atleast_1d(mus):
-        A, B = _family_at(family, mu)
-        rates.append(float(np.max(np.linalg.eigvals(A + B @ K).real)))
-    return np.array(rates)
+    # all damage degrees in one stacked call: numpy applies the same LAPACK/BLAS routine to each matrix of the
+    # stack, so the rates equal the one-mu-at-a-time loop's bit for bit (tested), without its per-call overhead
+    m = np.atleast_1d(np.asarray(mus, dtype=float))[:, None, None]
+    A_cl = (family.A - m * family.dA) + (family.B - m * family.dB) @ K
+    return np.linalg.eigvals(A_cl).real.max(axis=1)
 
 
 def closed_loop_max_real(family, K, mus) -> tuple[float, float]:

@@ -54,13 +54,20 @@ def cross(a, b) -> np.ndarray:
     -------
     numpy.ndarray, shape (..., 3)
         a x b. Written out because ``np.cross`` costs several times more on the small arrays of the strip and beam
-        models, which call it in every residual evaluation. Complex entries are kept (complex-step derivatives).
+        models, which call it in every residual evaluation, and into one preallocated array (``np.stack`` of the
+        three components cost as much again; the arithmetic is the same). Complex entries are kept (complex-step
+        derivatives).
     """
     a = np.asarray(a)
     b = np.asarray(b)
-    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
-                     a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
-                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    first = a1 * b2 - a2 * b1
+    out = np.empty(first.shape + (3,), dtype=first.dtype)
+    out[..., 0] = first
+    out[..., 1] = a2 * b0 - a0 * b2
+    out[..., 2] = a0 * b1 - a1 * b0
+    return out
 
 
 def C1(angle) -> np.ndarray:

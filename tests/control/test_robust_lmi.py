@@ -291,3 +291,18 @@ def test_closed_loop_growth_rates_are_the_largest_real_part_at_each_damage_degre
     assert rl.closed_loop_max_real(family, np.zeros((1, 2)), mus) == (1.0, 1.0)
     worst, where = rl.closed_loop_max_real(family, np.zeros((1, 2)), [])
     assert worst == -np.inf and math.isnan(where)
+
+
+def test_closed_loop_growth_rates_equal_the_one_degree_at_a_time_reference_bit_for_bit():
+    # The stacked evaluation against the plain loop over mu (eig(A - mu dA + (B - mu dB) K) one matrix at a time)
+    # on a random full family and gain: the same numbers to the last bit, as notebook 06's bisections rely on.
+    from types import SimpleNamespace
+
+    rng = np.random.default_rng(3)
+    family = SimpleNamespace(A=rng.standard_normal((8, 8)), dA=rng.standard_normal((8, 8)),
+                             B=rng.standard_normal((8, 4)), dB=rng.standard_normal((8, 4)))
+    K = rng.standard_normal((4, 8))
+    for mus in (np.linspace(0.0, 0.37, 101), np.array([0.2]), 0.5):
+        reference = [float(np.max(np.linalg.eigvals((family.A - mu * family.dA) + (family.B - mu * family.dB) @ K)
+                                  .real)) for mu in np.atleast_1d(mus)]
+        np.testing.assert_array_equal(rl.closed_loop_growth_rates(family, K, mus), reference)

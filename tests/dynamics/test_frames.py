@@ -192,3 +192,17 @@ def test_slide_19_as_printed_is_C_EW_only_when_theta_equals_gamma():
         np.testing.assert_allclose(fr.C_EW_slide19_as_printed(mu, gam, chi, gam), fr.C_EW(mu, gam, chi), atol=TOL)
     P = fr.C_EW_slide19_as_printed(*np.radians([30.0, 5.0, 40.0, 9.0]))
     assert np.abs(P.T @ P - np.eye(3)).max() > 0.01  # read with the body pitch it is not a rotation
+
+
+def test_cross_equals_numpy_cross_with_broadcasting_and_complex_entries():
+    # The written-out product against numpy's own, on single vectors, stacks, broadcast stacks and complex entries
+    # (the complex-step derivatives of the strip models pass complex vectors).
+    rng = np.random.default_rng(7)
+    for shape_a, shape_b in (((3,), (3,)), ((5, 3), (5, 3)), ((3,), (5, 3)), ((2, 4, 3), (4, 3))):
+        a, b = rng.standard_normal(shape_a), rng.standard_normal(shape_b) + 1j * rng.standard_normal(shape_b)
+        for x, y in ((a, b.real), (a, b), (b, a) if shape_a == shape_b else (a, b)):
+            result = fr.cross(x, y)
+            assert result.shape == np.broadcast_shapes(np.shape(x), np.shape(y))
+            assert result.dtype == np.result_type(x, y)
+            np.testing.assert_allclose(result, np.cross(x, y), rtol=1e-15, atol=1e-15)
+    np.testing.assert_array_equal(fr.cross([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]), [0.0, 0.0, 1.0])
