@@ -81,10 +81,15 @@ def strip_kinematics(surface, ref_pos, rot, vel_trans, vel_rot, V, omega, wind):
     u_air : numpy.ndarray, shape (n, 3)
         Velocity of the air relative to the strip at its three-quarter chord, m/s.
     """
-    R = Rotation.from_rotvec(rot).as_matrix()                      # (n, 3, 3)
+    if np.any(rot):
+        R = Rotation.from_rotvec(rot).as_matrix()                  # (n, 3, 3)
+    else:                      # a rigid surface (the tail): what from_rotvec gives for zero, without its cost
+        R = np.tile(np.eye(3), (len(rot), 1, 1))
     c = surface.chord
-    off_q = np.column_stack([surface.x_quarter - surface.x_ref, 0 * c, 0 * c])
-    off_3q = np.column_stack([surface.x_quarter - 0.5 * c - surface.x_ref, 0 * c, 0 * c])
+    off_q = np.zeros((len(c), 3))             # chordwise offsets (np.column_stack cost more than the arithmetic)
+    off_q[:, 0] = surface.x_quarter - surface.x_ref
+    off_3q = np.zeros((len(c), 3))
+    off_3q[:, 0] = surface.x_quarter - 0.5 * c - surface.x_ref
     rq_off = np.einsum("nij,nj->ni", R, off_q)
     r3_off = np.einsum("nij,nj->ni", R, off_3q)
     r_q = ref_pos + rq_off
@@ -215,7 +220,9 @@ def aircraft_loads(ac: HaleAircraft, cond: FlightCondition, u, w, q, theta, xi, 
 
     # tail, rigid
     n_t = len(ac.tail.chord)
-    ref_t = np.column_stack([ac.tail.x_ref, 0.5 * (ac.tail.y_edges[:-1] + ac.tail.y_edges[1:]), np.zeros(n_t)])
+    ref_t = np.zeros((n_t, 3))
+    ref_t[:, 0] = ac.tail.x_ref
+    ref_t[:, 1] = 0.5 * (ac.tail.y_edges[:-1] + ac.tail.y_edges[1:])
     zeros = np.zeros((n_t, 3))
     r_qt, f_t, s_t, up_t, ua_t = strip_kinematics(ac.tail, ref_t, zeros, zeros, zeros, V, omega, wind(wg_tail))
     Ft, Mt_sec, _ = strip_loads(ac.tail, cond.density, r_qt, f_t, s_t, up_t, ua_t, ac.tail.control * de - eps)
@@ -287,9 +294,9 @@ def load_channels(ac, cond, z, integrals, coupled: bool, frozen=None):
     omega_n = ac.modes.omega
     zeta = ac.data["structure.modal_damping_ratio"]
     fe_rest = fe_inert - omega_n**2 * xi - 2 * zeta * omega_n * eta
-    rest = np.r_[F_rest[0] + L["F_wing"][0] + L["F_tail"][0], F_rest[2], M_rest[1], fe_rest]
-    wing = np.r_[L["F_wing"][2], L["M_wing"][1], L["fe"]]
-    tail = np.r_[L["F_tail"][2], L["M_tail"][1]]
+    rest = np.concatenate([(F_rest[0] + L["F_wing"][0] + L["F_tail"][0], F_rest[2], M_rest[1]), fe_rest])
+    wing = np.concatenate([(L["F_wing"][2], L["M_wing"][1]), L["fe"]])
+    tail = np.array([L["F_tail"][2], L["M_tail"][1]])
     return rest, wing, tail, L
 
 

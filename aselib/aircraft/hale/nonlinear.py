@@ -99,7 +99,18 @@ class InertiaExpansion:
         J = self.J0 + Gx + Gx.T + np.einsum("k,l,klij->ij", xi, xi, self.H)
         S2X2 = self.S2 + np.einsum("k,kij->ij", xi, self.E)
         X1 = skew(s)
-        return np.block([[self.m * np.eye(3), X1.T, self.S1], [X1, J, S2X2], [self.S1.T, S2X2.T, np.eye(self.n)]])
+        n = self.n
+        M = np.zeros((6 + n, 6 + n))           # filled block by block (np.block costs more than the arithmetic)
+        M[:3, :3] = self.m * np.eye(3)
+        M[:3, 3:6] = X1.T
+        M[:3, 6:] = self.S1
+        M[3:6, :3] = X1
+        M[3:6, 3:6] = J
+        M[3:6, 6:] = S2X2
+        M[6:, :3] = self.S1.T
+        M[6:, 3:6] = S2X2.T
+        M[6:, 6:] = np.eye(n)
+        return M
 
     def derivatives(self, xi) -> np.ndarray:
         """dM/dxi_k, shape (n, 6 + n, 6 + n).
@@ -155,7 +166,7 @@ def inertia_expansion(ac: HaleAircraft) -> InertiaExpansion:
     return InertiaExpansion(base.m, base.S1, base.S2, base.J, G, H, E)
 
 
-def inertial_terms(expansion: InertiaExpansion, V, omega, xi, eta) -> np.ndarray:
+def inertial_terms(expansion: InertiaExpansion, V, omega, xi, eta, M=None) -> np.ndarray:
     """N(nu, xi) of the Boltzmann-Hamel equations M(xi) nu' + N = Q (module docstring), 6 + n entries ordered
     [force (3), moment (3), modal (n)], for body velocity V, angular velocity omega (body axes) and modal xi, eta.
 
@@ -171,6 +182,8 @@ def inertial_terms(expansion: InertiaExpansion, V, omega, xi, eta) -> np.ndarray
         Modal coordinates.
     eta : array_like, shape (n,)
         Modal velocities.
+    M : numpy.ndarray, shape (6 + n, 6 + n), optional
+        ``expansion.mass_matrix(xi)`` when the caller has it already (not recomputed).
 
     Returns
     -------
@@ -178,13 +191,14 @@ def inertial_terms(expansion: InertiaExpansion, V, omega, xi, eta) -> np.ndarray
         N = M-dot nu + the convective terms (N, N m, modal).
     """
     V, omega, xi, eta = (np.asarray(a, float) for a in (V, omega, xi, eta))
-    nu = np.r_[V, omega, eta]
-    M = expansion.mass_matrix(xi)
+    nu = np.concatenate([V, omega, eta])
+    if M is None:
+        M = expansion.mass_matrix(xi)
     dM = expansion.derivatives(xi)
     p = M @ nu
     Mdot = np.einsum("k,kij->ij", eta, dM)
-    convective = np.r_[cross(omega, p[:3]), cross(omega, p[3:6]) + cross(V, p[:3]),
-                       -0.5 * np.einsum("i,kij,j->k", nu, dM, nu)]
+    convective = np.concatenate([cross(omega, p[:3]), cross(omega, p[3:6]) + cross(V, p[:3]),
+                                 -0.5 * np.einsum("i,kij,j->k", nu, dM, nu)])
     return Mdot @ nu + convective
 
 
@@ -212,7 +226,7 @@ def first_order_inertial_terms(m, S1, xi, V, omega) -> np.ndarray:
         [force, moment, modal] entries.
     """
     wv = cross(omega, V)
-    return np.r_[m * wv, cross(S1 @ xi, wv), S1.T @ wv]
+    return np.concatenate([m * wv, cross(S1 @ xi, wv), S1.T @ wv])
 
 
 @dataclass
@@ -334,7 +348,7 @@ def nonlinear_plant(ac: HaleAircraft, speed: float = 80.0, altitude: float | Non
             M[:3, 6:] = M[6:, :3] = 0.0
             M[3:6, 6:] = M[6:, 3:6] = 0.0
         wg_tail = float(Cd @ x[i0:] + Dd * u[2]) if gust_delay else u[2]
-        z = np.r_[uu, ww, q, theta, xi, eta, u[0], u[1], u[2], wg_tail, trim.thrust]
+        z = np.concatenate([(uu, ww, q, theta), xi, eta, (u[0], u[1], u[2], wg_tail, trim.thrust)])
         rest, wing, tail, _ = load_channels(ac, cond, z, integ, coupled, frozen)
         xdot = np.zeros(len(x))
         if aero == "jones":
@@ -347,7 +361,7 @@ def nonlinear_plant(ac: HaleAircraft, speed: float = 80.0, altitude: float | Non
         F = rest + place_channels(wing, tail, n)
         if full_inertia and coupled:
             V, om = np.array([uu, 0.0, ww]), np.array([0.0, q, 0.0])
-            corr = first_order_inertial_terms(integ.m, integ.S1, xi, V, om) - inertial_terms(expansion, V, om, xi, eta)
+            corr = first_order_inertial_terms(integ.m, integ.S1, xi, V, om) - inertial_terms(expansion, V, om, xi, eta, M)
             F = F + corr[keep]
         acc = np.linalg.solve(M[np.ix_(keep, keep)], F)
         xdot[:3] = acc[:3]

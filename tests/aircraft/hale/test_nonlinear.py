@@ -40,6 +40,8 @@ def test_inertial_terms_do_no_work_beyond_the_mass_matrix_change_and_reduce_to_t
         Mdot = np.einsum("k,kij->ij", eta, ex.derivatives(xi))
         nu = np.r_[V, om, eta]
         assert nu @ N == pytest.approx(0.5 * nu @ Mdot @ nu, rel=1e-9)
+        # the mass matrix handed in by a caller that has it (the nonlinear right-hand side) changes nothing
+        np.testing.assert_array_equal(hn.inertial_terms(ex, V, om, xi, eta, ex.mass_matrix(xi)), N)
     V, xi = np.array([80.0, 0.0, 3.0]), 0.5 * rng.standard_normal(4)
     S1 = ac.inertia_integrals().S1
     for eps in (1e-3, 1e-4):
