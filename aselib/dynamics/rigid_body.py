@@ -198,7 +198,7 @@ def body_force_equations(v_B, omega_B, F_B, mass) -> np.ndarray:
         For a wrong shape, a non-finite entry or a non-positive mass.
     """
     v, w, F = _vec(v_B, 3, "v_B"), _vec(omega_B, 3, "omega_B"), _vec(F_B, 3, "F_B")
-    return F / _positive(mass, "mass") - np.cross(w, v)
+    return F / _positive(mass, "mass") - frames.cross(w, v)
 
 
 def body_moment_equations(omega_B, M_B, inertia) -> np.ndarray:
@@ -225,7 +225,7 @@ def body_moment_equations(omega_B, M_B, inertia) -> np.ndarray:
     """
     w, M = _vec(omega_B, 3, "omega_B"), _vec(M_B, 3, "M_B")
     I = _check_inertia(inertia)
-    return np.linalg.solve(I, M - np.cross(w, I @ w))
+    return np.linalg.solve(I, M - frames.cross(w, I @ w))
 
 
 def moments_slide30(omega_B, omega_dot_B, J) -> np.ndarray:
@@ -525,7 +525,7 @@ class RigidBody6DOF:
             att_dot = frames.quat_derivative(x[3:7], s.rates)
         return np.concatenate([s.C_BE.T @ s.velocity, att_dot,
                                body_force_equations(s.velocity, s.rates, F_total, self.mass),
-                               self._inertia_inverse @ (M - np.cross(s.rates, self.inertia @ s.rates))])
+                               self._inertia_inverse @ (M - frames.cross(s.rates, self.inertia @ s.rates))])
 
     def _loads(self, t, s: StateView):
         out = self.forces_moments(t, s)
@@ -792,14 +792,14 @@ def steady_turn(*, V, mu, mass, inertia, gamma=0.0, alpha=0.0, beta=0.0, chi0=0.
     omega_E = np.array([0.0, 0.0, chi_dot])  # the wind frame turns about the vertical only
     omega_W = C_WE @ omega_E
     # Required non-gravitational force: m (omega_W x V x_W) - m g_W (V' = 0).
-    F_W = m * np.cross(omega_W, [V, 0.0, 0.0]) - m * g * C_WE[:, 2]
+    F_W = m * frames.cross(omega_W, [V, 0.0, 0.0]) - m * g * C_WE[:, 2]
     omega_B = C_BE @ omega_E
     return SteadyTurn(
         V=V, mu=float(mu), gamma=float(gamma), alpha=float(alpha), beta=float(beta), chi_dot=chi_dot,
         radius=math.inf if chi_dot == 0 else V * math.cos(gamma) / abs(chi_dot), climb_rate=V * math.sin(gamma),
         load_factor=float(-F_W[2] / (m * g)), lift=float(-F_W[2]), thrust_minus_drag=float(F_W[0]),
         euler=frames.euler_from_C(C_BE), omega_B=omega_B, v_B=C_BW @ np.array([V, 0.0, 0.0]), F_B=C_BW @ F_W,
-        M_B=np.cross(omega_B, I @ omega_B))
+        M_B=frames.cross(omega_B, I @ omega_B))
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -895,7 +895,7 @@ def trajectory_agreement(model: RigidBody6DOF, result: SimulationResult) -> Traj
     for t, x, alpha, beta, mu in zip(result.t, result.states, result.alpha, result.beta, result.mu):
         s = model.unpack_state(x)
         v_dot = model.derivative(t, x)[3 + model._na:6 + model._na]
-        a_E = s.C_BE.T @ (v_dot + np.cross(s.rates, s.velocity))
+        a_E = s.C_BE.T @ (v_dot + frames.cross(s.rates, s.velocity))
         kin = flight_path_rates(s.C_BE.T @ s.velocity, a_E)
         F_B, _ = model._loads(t, s)
         drag, side, lift = frames.C_WB(alpha, beta) @ np.array([0.0, F_B[1], F_B[2]]) * np.array([-1.0, 1.0, -1.0])
