@@ -411,9 +411,10 @@ out.figure(fig, "lpv_verification", speed=dense.speeds, eps=dense.effectiveness,
 plt.show()
 
 # %%
-gammas = np.array([design.gamma if w == input_weight else
-                   lpv.synthesize_lpv_h2(plant, design_speeds, design_eps, rate_bound=rate_bound,
-                                         scaling=solver_variables, input_weight=w).gamma for w in input_weights_bracket])
+others = [w for w in input_weights_bracket if w != input_weight]   # one problem, the weight its parameter
+other_gamma = dict(zip(others, (d.gamma for d in lpv.synthesize_lpv_h2_weights(
+    plant, design_speeds, design_eps, rate_bound=rate_bound, scaling=solver_variables, input_weights=others))))
+gammas = np.array([design.gamma if w == input_weight else other_gamma[w] for w in input_weights_bracket])
 fig, ax = plt.subplots(figsize=(7, 3.4))
 ax.semilogx(input_weights_bracket, gammas, "o-", label="LPV design")
 ax.axhline(8.207, color="C3", ls="--", label="source: 8.207")

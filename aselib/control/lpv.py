@@ -334,49 +334,120 @@ def synthesize_lpv_h2(plant: Callable, speeds, effectiveness, *, rate_bound: flo
     aselib.control.lmi.LmiSolverFailure
         On a failed or inaccurate solve.
     """
-    speeds = np.asarray(speeds, dtype=float)
-    effectiveness = np.asarray(effectiveness, dtype=float)
-    if scaling is None:
-        scaling = ScaledPlant.identity(np.asarray(plant(float(speeds[0]), float(effectiveness[0]))[0]).shape[0])
-    for u in speeds:
-        for e in effectiveness:
-            _check_box(u, e)
-    if not (math.isfinite(rate_bound) and rate_bound >= 0):
-        raise ValueError(f"rate bound must be >= 0, got {rate_bound!r}")
-    if not input_weight > 0:
-        raise ValueError(f"input weight must be positive, got {input_weight!r}")
-    centre = 0.5 * (speeds.min() + speeds.max())
-    half = 0.5 * (speeds.max() - speeds.min())
-    if half <= 0:
-        raise ValueError("the speed grid needs at least two distinct speeds")
-    a0, _ = scaling.scale(*plant(float(speeds[0]), float(effectiveness[0])))
-    n = a0.shape[0]
-    y = [cp.Variable((n, n), symmetric=True) for _ in range(3)]
-    w = [cp.Variable((1, n)) for _ in range(3)]
-    z = cp.Variable((n + 1, n + 1), symmetric=True)
-    b1 = scaling.disturbance_input()
-    c_perf = np.vstack([scaling.performance_output(), np.zeros((1, n))])
-    d_perf = np.vstack([np.zeros((n, 1)), [[input_weight * scaling.input_scale]]])
-    constraints = []
-    for u in speeds:
-        for e in effectiveness:
-            a, b = scaling.scale(*plant(float(u), float(e)))
-            f = (1.0, (u - centre) / half, e)
-            yy = f[0] * y[0] + f[1] * y[1] + f[2] * y[2]
-            ww = f[0] * w[0] + f[1] * w[1] + f[2] * w[2]
-            core = a @ yy + b @ ww
-            core = core + core.T + b1 @ b1.T
-            rate = (rate_bound / half) * y[1]
-            for sign in (1.0, -1.0):
-                constraints.append(sym(core + sign * rate) << -margin * np.eye(n))
-            block = cp.bmat([[z, c_perf @ yy + d_perf @ ww], [(c_perf @ yy + d_perf @ ww).T, yy]])
-            constraints.append(sym(block) >> margin * np.eye(2 * n + 1))
-    problem = cp.Problem(cp.Minimize(cp.trace(z)), constraints)
-    solution = solve_lmi(problem, solver, **solver_options)
-    gamma = math.sqrt(max(float(np.trace(z.value)), 0.0))
-    return LpvDesign(gamma, speeds, effectiveness, float(rate_bound), float(input_weight), scaling,
-                     tuple(v.value.copy() for v in y), tuple(v.value.copy() for v in w), solution, plant,
-                     len(constraints))
+    lmis = _LpvLmis(plant, speeds, effectiveness, rate_bound, scaling, [input_weight], margin, parametric=False)
+    return lmis.solve(input_weight, solver, **solver_options)
+
+
+def synthesize_lpv_h2_weights(plant: Callable, speeds, effectiveness, *, rate_bound: float, input_weights,
+                              scaling: ScaledPlant | None = None, solver: str = "CLARABEL", margin: float = 1e-6,
+                              **solver_options) -> list[LpvDesign]:
+    """:func:`synthesize_lpv_h2` for several input weights w_u: one cvxpy problem with w_u a parameter, compiled
+    once and re-solved for each weight (the compilation costs more than the solve on the grid LMIs of slide 91).
+
+    The solver sees the same LMIs as :func:`synthesize_lpv_h2` for each weight (its matrices equal to rounding:
+    cvxpy forms the weight's coefficients from the parameter, tested to agree with the one-weight designs).
+
+    Parameters
+    ----------
+    plant : callable
+        As for :func:`synthesize_lpv_h2`.
+    speeds, effectiveness : array_like
+        The design grid, as for :func:`synthesize_lpv_h2`.
+    rate_bound : float
+        nu, m/s^2; >= 0.
+    input_weights : sequence of float
+        The weights w_u, each positive.
+    scaling : ScaledPlant, optional
+        As for :func:`synthesize_lpv_h2`.
+    solver : str, optional
+        cvxpy solver. Default ``"CLARABEL"``.
+    margin : float, optional
+        Strict LMIs imposed with this margin. Default 1e-6.
+    **solver_options
+        Passed to :func:`aselib.control.lmi.solve_lmi`.
+
+    Returns
+    -------
+    list of LpvDesign
+        One design per weight, in order.
+
+    Raises
+    ------
+    ValueError
+        As :func:`synthesize_lpv_h2`, and for an empty list of weights.
+    aselib.control.lmi.LmiInfeasible
+        If the LMIs are infeasible for a weight.
+    aselib.control.lmi.LmiSolverFailure
+        On a failed or inaccurate solve.
+    """
+    weights = [float(w) for w in input_weights]
+    if not weights:
+        raise ValueError("input_weights is empty")
+    lmis = _LpvLmis(plant, speeds, effectiveness, rate_bound, scaling, weights, margin, parametric=True)
+    return [lmis.solve(w, solver, **solver_options) for w in weights]
+
+
+class _LpvLmis:
+    """The grid LMIs of slide 91 as one cvxpy problem; with ``parametric`` the input weight is a cvxpy Parameter
+    (one compilation for several weights), else a constant (the one-weight problem)."""
+
+    def __init__(self, plant, speeds, effectiveness, rate_bound, scaling, input_weights, margin, parametric):
+        speeds = np.asarray(speeds, dtype=float)
+        effectiveness = np.asarray(effectiveness, dtype=float)
+        if scaling is None:
+            scaling = ScaledPlant.identity(np.asarray(plant(float(speeds[0]), float(effectiveness[0]))[0]).shape[0])
+        for u in speeds:
+            for e in effectiveness:
+                _check_box(u, e)
+        if not (math.isfinite(rate_bound) and rate_bound >= 0):
+            raise ValueError(f"rate bound must be >= 0, got {rate_bound!r}")
+        for input_weight in input_weights:
+            if not input_weight > 0:
+                raise ValueError(f"input weight must be positive, got {input_weight!r}")
+        centre = 0.5 * (speeds.min() + speeds.max())
+        half = 0.5 * (speeds.max() - speeds.min())
+        if half <= 0:
+            raise ValueError("the speed grid needs at least two distinct speeds")
+        a0, _ = scaling.scale(*plant(float(speeds[0]), float(effectiveness[0])))
+        n = a0.shape[0]
+        y = [cp.Variable((n, n), symmetric=True) for _ in range(3)]
+        w = [cp.Variable((1, n)) for _ in range(3)]
+        z = cp.Variable((n + 1, n + 1), symmetric=True)
+        b1 = scaling.disturbance_input()
+        c_perf = np.vstack([scaling.performance_output(), np.zeros((1, n))])
+        if parametric:
+            self.weight = cp.Parameter(nonneg=True, value=input_weights[0] * scaling.input_scale)
+            d_perf = cp.vstack([np.zeros((n, 1)), cp.reshape(self.weight, (1, 1), order="F")])
+        else:
+            self.weight = None
+            d_perf = np.vstack([np.zeros((n, 1)), [[input_weights[0] * scaling.input_scale]]])
+        constraints = []
+        for u in speeds:
+            for e in effectiveness:
+                a, b = scaling.scale(*plant(float(u), float(e)))
+                f = (1.0, (u - centre) / half, e)
+                yy = f[0] * y[0] + f[1] * y[1] + f[2] * y[2]
+                ww = f[0] * w[0] + f[1] * w[1] + f[2] * w[2]
+                core = a @ yy + b @ ww
+                core = core + core.T + b1 @ b1.T
+                rate = (rate_bound / half) * y[1]
+                for sign in (1.0, -1.0):
+                    constraints.append(sym(core + sign * rate) << -margin * np.eye(n))
+                block = cp.bmat([[z, c_perf @ yy + d_perf @ ww], [(c_perf @ yy + d_perf @ ww).T, yy]])
+                constraints.append(sym(block) >> margin * np.eye(2 * n + 1))
+        self.problem = cp.Problem(cp.Minimize(cp.trace(z)), constraints)
+        self.y, self.w, self.z = y, w, z
+        self.grid = (speeds, effectiveness, float(rate_bound), scaling, plant, len(constraints))
+
+    def solve(self, input_weight, solver, **solver_options) -> LpvDesign:
+        speeds, effectiveness, rate_bound, scaling, plant, n_lmis = self.grid
+        if self.weight is not None:
+            self.weight.value = input_weight * scaling.input_scale
+        solution = solve_lmi(self.problem, solver, **solver_options)
+        gamma = math.sqrt(max(float(np.trace(self.z.value)), 0.0))
+        return LpvDesign(gamma, speeds, effectiveness, rate_bound, float(input_weight), scaling,
+                         tuple(v.value.copy() for v in self.y), tuple(v.value.copy() for v in self.w), solution,
+                         plant, n_lmis)
 
 
 @dataclass

@@ -155,3 +155,23 @@ def test_a_gain_asked_for_again_is_the_same_and_its_own_copy(design):
         design.gain(10.0 + 1e-4 * k, 0.7)
     assert len(design._gains) <= lpv._GAIN_MEMO
     assert np.array_equal(design.gain(12.3, 0.7), fresh)
+
+
+def test_weight_sweep_reuses_one_problem_and_equals_the_one_weight_designs(plant, design):
+    # the parametrised problem re-solved per weight against a fresh one-weight problem each: gamma and the
+    # gains agree to the solver's tolerance (cvxpy forms the weight's coefficients from the parameter, equal
+    # to rounding, so the interior-point path and its last digits may differ: measured 2e-9 relative on gamma)
+    weights = [0.3, 1.0, 3.0]
+    swept = lpv.synthesize_lpv_h2_weights(plant, [10.0, 12.5, 15.0], [1.0, 0.5], rate_bound=1.0, scaling=SCALING,
+                                          input_weights=weights)
+    assert [d.input_weight for d in swept] == weights
+    for w, d in zip(weights, swept):
+        single = design if w == 1.0 else lpv.synthesize_lpv_h2(plant, [10.0, 12.5, 15.0], [1.0, 0.5], rate_bound=1.0,
+                                                               scaling=SCALING, input_weight=w)
+        assert d.gamma == pytest.approx(single.gamma, rel=1e-7)
+        # the gain itself is flat at the optimum (it moves by ~1e-4 with round-off): checked for what it must do
+        check = lpv.verify_design(d, np.linspace(10.0, 15.0, 6), [1.0, 0.5])
+        assert check.all_stable and check.worst_h2 <= d.gamma * (1 + 1e-6)
+    assert swept[0].gamma < swept[1].gamma < swept[2].gamma      # a heavier input weight costs more
+    with pytest.raises(ValueError, match="input weight"):
+        lpv.synthesize_lpv_h2_weights(plant, [10.0, 12.5, 15.0], [1.0], rate_bound=1.0, input_weights=[1.0, -1.0])
