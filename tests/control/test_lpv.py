@@ -160,7 +160,8 @@ def test_a_gain_asked_for_again_is_the_same_and_its_own_copy(design):
 def test_weight_sweep_reuses_one_problem_and_equals_the_one_weight_designs(plant, design):
     # the parametrised problem re-solved per weight against a fresh one-weight problem each: gamma and the
     # gains agree to the solver's tolerance (cvxpy forms the weight's coefficients from the parameter, equal
-    # to rounding, so the interior-point path and its last digits may differ: measured 2e-9 relative on gamma)
+    # to rounding, so the interior-point path and its last digits may differ: measured 2e-9 relative on gamma here,
+    # 3.6e-8 on notebook 07's grid)
     weights = [0.3, 1.0, 3.0]
     swept = lpv.synthesize_lpv_h2_weights(plant, [10.0, 12.5, 15.0], [1.0, 0.5], rate_bound=1.0, scaling=SCALING,
                                           input_weights=weights)
