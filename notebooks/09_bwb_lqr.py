@@ -1140,8 +1140,12 @@ print(f"total {time.perf_counter() - clock:.1f} s")
 #   stabilises every speed, as in the headline.
 # * **Gust responses, integration, the whole aircraft**: as the tables and figures above say; the round-off twins
 #   of the headline's Dryden closed-loop runs part after the clipping bursts (the elevon command is clipped in
-#   50-86 % of the steps with factor 5), so those time histories past the parting are one sample of a family
-#   (table `round_off_twins`). The whole aircraft, with the same flow-normal strips on both halves, reproduces the
+#   53-87 % of the steps with factor 5), so those time histories past the parting are one sample of a family
+#   (table `round_off_twins`). The compiled residual now evaluates the strain-rate term J-dot zeta exactly (it was
+#   a central difference whose own error, 1e-10 to 1e-8 of the generalised forces, is a round-off-sized change):
+#   only these runs moved (the 120 m/s run now diverges at 9.4 s), and `bwb.claim.gust_profile_indifferent`, which
+#   held on both the previous run and its twin, now holds on the run and fails on its twin, so round-off decides it
+#   (`not-reproducible`; table `what_moved`). The whole aircraft, with the same flow-normal strips on both halves, reproduces the
 #   half model's trim and eigenvalues to round-off; its lateral roots are predictions (the thesis flies symmetric
 #   cases only).
 
@@ -1167,8 +1171,21 @@ flipped = {"bwb.claim.discrete_110.root_moment_reduced": "calibrated",       # s
            "bwb.claim.sea_level.dryden_120.quicker_than_110": "calibrated"}
 rows += [[cid, was, out.results[cid].status, "other model (section, factor): the claim's verdict moved"]
          for cid, was in flipped.items()]
+# this version: the compiled residual's exact J-dot zeta instead of a central difference (a round-off-sized change);
+# only the Dryden closed-loop runs whose round-off twins part moved
+exact_jdot = ("the compiled residual's exact strain-rate term J-dot zeta instead of a central difference: a "
+              "round-off-sized change, and this run's round-off twin parts from it")
+jdot_before = {"bwb.dryden.speed_90.peak_root_moment.closed_loop": 2460.25,
+               "bwb.dryden.speed_90.peak_tip.closed_loop": 0.121332,
+               "bwb.dryden.speed_120.peak_root_moment.closed_loop": 2896.25,
+               "bwb.dryden.speed_120.peak_tip.closed_loop": 0.116622,
+               "bwb.dryden.speed_120.root_moment_reduction_factor": 0.575960}
+rows += [[rid, b, out.results[rid].value, exact_jdot] for rid, b in jdot_before.items()]
+rows += [["bwb.claim.gust_profile_indifferent", "calibrated", out.results["bwb.claim.gust_profile_indifferent"].status,
+          exact_jdot + ": the claim held on the previous run and its twin; now round-off decides it"]]
 out.table("what_moved", ["result", "before (previous version)", "now", "why"], rows,
-          caption="What moved in this version of the notebook (the peers' section adopted by default), and why")
+          caption="What moved in the last two versions of the notebook (the peers' section adopted by default; then "
+                  "the compiled residual's exact strain-rate term), and why")
 
 # %%
 out.finish()
