@@ -84,7 +84,7 @@ system_packages() {
 }
 
 # numba compiles the strain-beam kernels, the BWB's flight residual kernel and the MPC step kernel on first use
-# (about 13 s, 40 s and 5 s) and caches the machine code beside the source; do it here, once per environment and
+# (on the 2-core machine about 25 s, 70-110 s and 2 s, measured 2026-12-20) and caches the machine code beside the source; do it here, once per environment and
 # kernel source (numba's cache is keyed by the file's time stamp and size, so a checkout that rewrites a file needs
 # it again; the flight kernel calls the strain-beam one, so its compilation drops its own cache first), so that no
 # notebook or test pays for it.
