@@ -3,9 +3,11 @@
 Per strip (one per element, at its midpoint, width = element length) the thin-aerofoil loads of the thesis (Chiego,
 sec. 2.1.4, eq. 2.11-2.14, after Peters, Karunamoorthy & Cao, J. Aircraft 32(2) 1995, 313-322, and Su & Cesnik,
 J. Aircraft 47(5) 2010) are written in the strip's own frame w (w_y towards the leading edge, w_z normal) with
+
  * u = (section velocity - air velocity) in w: u_y > 0 in forward flight, u_z the plunge velocity;
  * b the semichord, d the distance of the mid-chord ahead of the reference axis, w_x the pitch rate;
  * the 3/4-chord upwash w34 = -u_z + (b/2 - d) w_x - lambda_0 and the induced inflow lambda_0 = 1/2 sum b_n lambda_n;
+
 lift (per span) L = rho b c_la u_y w34 (circulatory, at the quarter chord) + pi rho b^2 (-a_z + u_y w_x - d a_wx)
 (apparent mass), moment about the reference axis from the quarter-chord lift, the apparent-mass terms
 -pi rho b^2 (d a_z + (b^2/8 + d^2) a_wx) + pi rho b^2 u_y w_x (d - b/2), cm0 and control-surface increments

@@ -608,6 +608,12 @@ def sphinx_config() -> dict:
         "autodoc_member_order": "bysource",
         "napoleon_google_docstring": False,
         "napoleon_numpy_docstring": True,
+        # a parameter's type stays text: as Sphinx fields every word of "ndarray, shape (n, m)" became a cross-reference,
+        # and a word that names several attributes (n, m, B) linked to an arbitrary one of them
+        "napoleon_use_param": False,
+        "napoleon_use_rtype": False,
+        # Attributes as a list like Parameters: as attribute directives their types were cross-referenced the same way
+        "napoleon_custom_sections": [("Attributes", "params_style")],
         "mathjax_path": f"mathjax/MathJax.js?config={MATHJAX_CONFIG}",
         # myst-nb marks notebook text tex2jax_ignore and opts math back in by class (MathJax 2 spelling here).
         "mathjax2_config": {"tex2jax": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]],

@@ -10,6 +10,7 @@ Battini & Pacoste (CMAME 191, 2002), with the local elongation of slide 71, u_l 
 
     B (= F) rows:  r^T,  e_3^T - z^T / l_n,  e_6^T - z^T / l_n,
         r = [-c, -s, 0, c, s, 0],  z = [s, -c, 0, -s, c, 0]   (c, s: cosine and sine of the current chord angle)
+
     f = B^T [N, M_1, M_2]
     K_t = B^T K_l B + z z^T N / l_n + (r z^T + z r^T) (M_1 + M_2) / l_n^2
 

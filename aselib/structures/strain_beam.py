@@ -14,7 +14,9 @@ d exp(X) exp(-X) = (J_l(X) dX)^, with J_l(X) = I + c1 ad_X + c2 ad_X^2 + c3 ad_X
 
 Equations of motion (eq. 2.6 restricted to a clamped base, beta = 0): by virtual work with the body twists
 eta = J(eps) eps_dot of the cross-sections,
+
     M(eps) eps_ddot + h(eps, eps_dot) + C eps_dot + K (eps - eps0) = Q(eps, eps_dot, ...),
+
 M = sum over Gauss points and lumped masses of J^T M_b J (consistent mass), h = sum J^T (M_b Jdot eps_dot -
 ad_eta^T M_b eta) the convective/gyroscopic terms (Jdot eps_dot by a complex-step directional derivative of the
 closed-form kinematics, exact to round-off), K = blockdiag(L_e D_e), D_e = diag(EA, GJ, EI_flat, EI_edge).

@@ -231,3 +231,14 @@ def test_screenshots(visited, browser):
         page.screenshot(path=str(SCREENSHOTS / target))
         assert (SCREENSHOTS / target).stat().st_size > 10_000
     page.close()
+
+
+def test_the_build_log_has_no_ambiguous_links_or_broken_markup(book):
+    # A type written in a docstring ("numpy.ndarray, shape (n,)") must stay text: as a cross-reference each word that
+    # names several attributes (n, m, B) linked to an arbitrary one of them, and Sphinx said so; markup errors
+    # (an indented equation without its blank line) render as a stray block quote.
+    built, _ = book
+    log = built.warnings_file.read_text().splitlines()
+    bad = [line for line in log if "more than one target found" in line or "ERROR" in line
+           or "unexpected unindent" in line]
+    assert not bad, f"{len(bad)} lines of {built.warnings_file}, e.g. {bad[:3]}"

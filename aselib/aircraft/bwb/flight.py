@@ -18,7 +18,9 @@ so its accelerations are those of the whole aircraft. Pitch is one angle (no qua
 
 Equations of motion (Kane's equations with body twists): every mass station k (Gauss points, lumped masses) has the
 body twist eta_k = Ad_{H_k(eps)^-1} S beta + J_k(eps) eps_dot = Jf_k(eps) zeta, zeta = (eps_dot, beta), and
+
     sum_k Jf_k^T (M_k eta_dot_k - ad_eta_k^T M_k eta_k) + C eps_dot + K (eps - eps0) = Q_gravity + Q_aero + Q_thrust,
+
 with eta_dot_k = Jf_k zeta_dot + Jf_dot_k zeta (the strain-rate derivative of Jf; a central difference of the
 closed-form kinematics along eps_dot, complex-step safe). This is eq. 2.6 with the rigid-body rows of eq. 2.7.
 Gravity is (0, 0, -g) in the inertial frame (z up), seen in B as (0, -g sin theta, -g cos theta). The thrust

@@ -15,7 +15,9 @@ loop on it:
   ``gust_delay``: the same second-order Pade delay of the gust from the wing to the tail;
 * the inertial terms of slides 34-35 in full: with the generalised velocities nu = [V, omega, eta], the momenta
   p = M(xi) nu, and the Boltzmann-Hamel equations of a body-fixed frame
+
       d/dt p_V + omega x p_V = F,   d/dt p_omega + omega x p_omega + V x p_V = M,   d/dt p_eta - dT/dxi = Q,
+
   so M nu' = Q - N with N = M'(xi, eta) nu + [omega x p_V; omega x p_omega + V x p_V; -1/2 nu' dM/dxi_k nu].
   N holds the Coriolis, centrifugal (geometric-stiffening) and gyroscopic terms; its first-order part about level
   flight (omega x V_c0 with m, S1 and the first moment) is what the linear model keeps. M(xi) is exactly quadratic in
