@@ -4,7 +4,12 @@ The full regeneration (every notebook re-executed and compared with the committe
 edition built from it are by far the longest part of a session. When the collected tests need them, they start
 in subprocesses as soon as the session is collected, and the tests that use them are run last: the unit tests run
 meanwhile, on the core the regeneration leaves idle (both its workers are busy only part of the time) and instead of
-after it. The `regenerated` and `book_built` fixtures wait for them.
+after it. The `regenerated` fixture waits for the regeneration only, so the comparison tests run while the book is
+built; the `book_built` fixture (the browser test's) waits for the book as well, and its tests run after all others.
+
+The terminal summary ends with the session's timeline (when the regeneration started and finished, when the book
+was built, when each group of tests finished, s from the session start) and its CPU time, so that a CI log shows the
+critical path.
 
 Set ``ASELIB_TESTS_NO_REGENERATION=1`` to run only the unit tests: the tests that need the regeneration (or the
 book built from it) are then deselected, and nothing starts in the background (for profiling the unit tests, or a
@@ -64,11 +69,23 @@ class Regeneration:
         self.book = book
         self.out = self.folder / "out"
         self.started = None
+        #: when the regeneration and the book build finished (time.monotonic(); absent while they run)
+        self.finished: dict[str, float] = {}
         self.done: subprocess.CompletedProcess | None = None
         self.book_error: str | None = None
         self._process: subprocess.Popen | None = None
         self._thread: threading.Thread | None = None
         self._stopping = threading.Event()
+        self._regenerated = threading.Event()
+
+    def regeneration_command(self) -> list[str]:
+        """The runner's command line: every notebook into `out`."""
+        return [sys.executable, "-m", "aselib.pipeline.reproduce", *REGENERATION_ARGS, "--out", str(self.out)]
+
+    def book_command(self) -> list[str]:
+        """The book build's command line: the site into `folder / "site"`, its Book pickled beside it."""
+        return [sys.executable, "-c", BOOK_SCRIPT, str(self.out), str(self.folder / "site"),
+                str(self.folder / "book.pickle")]
 
     def start(self) -> None:
         self.started = time.monotonic()
@@ -85,29 +102,41 @@ class Regeneration:
 
     def _run(self) -> None:
         try:
-            self.done = self._popen([sys.executable, "-m", "aselib.pipeline.reproduce", *REGENERATION_ARGS,
-                                     "--out", str(self.out)], "regeneration")
+            self.done = self._popen(self.regeneration_command(), "regeneration")
+        except BaseException as exc:   # reported by the fixtures that wait for it
+            self.done = subprocess.CompletedProcess([], -1, "", f"the regeneration did not run: {exc!r}")
+            self.book_error = f"{type(exc).__name__}: {exc}"
+        finally:
+            self.finished["regeneration"] = time.monotonic()
+            self._regenerated.set()
+        if self.book_error is not None:
+            return
+        try:
             if self._stopping.is_set():
                 self.book_error = "stopped before the book was built"
             elif not self.book:
                 self.book_error = "the book was not asked for when the session started"
             elif self.done.returncode == 0:
-                built = self._popen([sys.executable, "-c", BOOK_SCRIPT, str(self.out), str(self.folder / "site"),
-                                     str(self.folder / "book.pickle")], "book")
+                built = self._popen(self.book_command(), "book")
+                self.finished["book"] = time.monotonic()
                 if built.returncode != 0:
                     self.book_error = f"the book build failed (exit {built.returncode}):\n{built.stderr[-4000:]}"
             else:
                 self.book_error = "the regeneration failed, so the book was not built"
-        except BaseException as exc:   # reported by the fixtures that wait for it
+        except BaseException as exc:   # reported by the fixture that waits for the book
             self.book_error = self.book_error or f"{type(exc).__name__}: {exc}"
-            if self.done is None:
-                self.done = subprocess.CompletedProcess([], -1, "", f"the regeneration did not run: {exc!r}")
 
-    def wait(self) -> None:
+    def wait(self, book: bool = False) -> None:
+        """Wait for the regeneration (`book` False) or for the regeneration and the book build (`book` True)."""
         if self._thread is None:
             self.start()
-        self._thread.join(max(0.0, REGENERATION_TIMEOUT - (time.monotonic() - self.started)))
-        if self._thread.is_alive():
+        remaining = max(0.0, REGENERATION_TIMEOUT - (time.monotonic() - self.started))
+        if book:
+            self._thread.join(remaining)
+            running = self._thread.is_alive()
+        else:
+            running = not self._regenerated.wait(remaining)
+        if running:
             self.stop()
             pytest.fail(f"the regeneration and book build took more than {REGENERATION_TIMEOUT:.0f} s")
 
@@ -133,7 +162,39 @@ def _needs_book(item) -> bool:
     return "book_built" in getattr(item, "fixturenames", ())
 
 
+#: the session's test groups, in the order they run: the timeline reports when each finished
+GROUPS = ("unit tests", "regeneration tests", "book tests")
+
+
+def session_group(item) -> int:
+    """0 for a unit test, 1 for a test of the regeneration (not of the book), 2 for a test of the book."""
+    return 2 if _needs_book(item) else 1 if _needs_regeneration(item) else 0
+
+
+def timeline(start: float, events: dict[str, float]) -> list[str]:
+    """The lines of the session's timeline: each event's time after `start` (all time.monotonic()), in order.
+
+    Parameters
+    ----------
+    start : float
+        The session's start, s.
+    events : dict
+        Event name -> when it happened, s.
+
+    Returns
+    -------
+    list of str
+        One line per event, earliest first: the seconds (and minutes) after the start and the name.
+    """
+    return [f"{when - start:8.1f} s ({(when - start) / 60:5.1f} min)  {name}"
+            for name, when in sorted(events.items(), key=lambda event: event[1])]
+
+
 NO_REGENERATION_SWITCH = "ASELIB_TESTS_NO_REGENERATION"
+
+
+def pytest_sessionstart(session):
+    session.config._aselib_events = {"session started": time.monotonic()}
 
 
 @pytest.hookimpl(trylast=True)
@@ -143,8 +204,9 @@ def pytest_collection_modifyitems(config, items):
         if deselected:
             config.hook.pytest_deselected(items=deselected)
             items[:] = [item for item in items if not _needs_regeneration(item)]
-    # The tests that wait for the regeneration last (a stable sort: each group keeps its order).
-    items.sort(key=_needs_regeneration)
+    # The tests that wait for the regeneration after the unit tests, those that wait for the book last (a stable
+    # sort: each group keeps its order).
+    items.sort(key=session_group)
 
 
 def pytest_collection_finish(session):
@@ -155,12 +217,41 @@ def pytest_collection_finish(session):
         config._aselib_regeneration = Regeneration(config._tmp_path_factory.mktemp("regenerated"),
                                                    book=any(_needs_book(item) for item in session.items))
         config._aselib_regeneration.start()
+        config._aselib_events["regeneration started"] = config._aselib_regeneration.started
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    yield
+    events = getattr(item.config, "_aselib_events", None)
+    if events is not None:      # the last test of each group to finish (setup, call and teardown)
+        events[f"{GROUPS[session_group(item)]} finished"] = time.monotonic()
 
 
 def pytest_sessionfinish(session):
     background = getattr(session.config, "_aselib_regeneration", None)
     if background is not None:
         background.stop()
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_terminal_summary(terminalreporter, config):
+    events = getattr(config, "_aselib_events", None)
+    if events is None or hasattr(config, "workerinput"):
+        return
+    events = dict(events)
+    background = getattr(config, "_aselib_regeneration", None)
+    if background is not None:
+        events.update({f"{name} finished": when for name, when in background.finished.items()})
+    events["session finished"] = time.monotonic()
+    terminalreporter.write_sep("-", "session timeline (the critical path)")
+    for line in timeline(events.pop("session started"), events):
+        terminalreporter.write_line(line)
+    cpu = os.times()
+    terminalreporter.write_line(f"CPU: this process {cpu.user + cpu.system:.1f} s, the child processes it waited "
+                                f"for (the regeneration, the book build, tests' subprocesses) "
+                                f"{cpu.children_user + cpu.children_system:.1f} s; load average "
+                                f"{' '.join(f'{load:.1f}' for load in os.getloadavg())}")
 
 
 @pytest.fixture
@@ -180,7 +271,8 @@ def _regeneration(request, tmp_path_factory) -> Regeneration:
 @pytest.fixture(scope="session")
 def regenerated(_regeneration) -> tuple[Path, subprocess.CompletedProcess]:
     """Every notebook re-executed once per session into a temporary folder (the comparison with the committed
-    figures and the readers' edition's browser test both use it); its executed notebooks are in build/executed/."""
+    figures and the readers' edition's browser test both use it); its executed notebooks are in build/executed/.
+    Waits for the regeneration only, not for the book built after it."""
     print(_regeneration.done.stdout)
     return _regeneration.out, _regeneration.done
 
@@ -190,5 +282,6 @@ def book_built(_regeneration, regenerated):
     """The readers' edition built from the session's regeneration (aselib.pipeline.book.Book)."""
     out, done = regenerated
     assert done.returncode == 0, done.stdout + done.stderr
+    _regeneration.wait(book=True)
     assert _regeneration.book_error is None, _regeneration.book_error
     return pickle.loads((_regeneration.folder / "book.pickle").read_bytes())
