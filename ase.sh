@@ -84,10 +84,12 @@ system_packages() {
 }
 
 # numba compiles the strain-beam kernels, the BWB's flight residual kernel and the MPC step kernel on first use
-# (on the 2-core machine about 25 s, 70-110 s and 2 s, measured 2026-12-20) and caches the machine code beside the source; do it here, once per environment and
-# kernel source (numba's cache is keyed by the file's time stamp and size, so a checkout that rewrites a file needs
-# it again; the flight kernel calls the strain-beam one, so its compilation drops its own cache first), so that no
-# notebook or test pays for it.
+# (about 26, 85 and 2 s of CPU, measured 2026-12-20) and caches the machine code beside the source; do it here, once
+# per environment and kernel source (numba's cache is keyed by the file's time stamp and size, so a checkout that
+# rewrites a file needs it again; the flight kernel calls the strain-beam one, so its compilation drops its own cache
+# first), so that no notebook or test pays for it. The strain-beam and flight kernels' real specialisations (and the
+# step loop) and their complex ones compile in two processes at once, their cache writes locked against each other,
+# and a third process checks that every specialisation then loads from the cache (aselib.aircraft.bwb.compiled).
 compile_kernels() {
     local kernels="aselib/structures/_strain_kernels.py aselib/aircraft/bwb/_flight_kernels.py"
     kernels="$kernels aselib/control/_mpc_kernels.py"
@@ -95,11 +97,10 @@ compile_kernels() {
     # shellcheck disable=SC2086
     want="$(sha256sum environment.lock $kernels | cut -d' ' -f1 | tr '\n' ' ')$(stat -c %Y $kernels | tr '\n' ' ')"
     if [ "$(cat "$venv/.kernels.stamp" 2>/dev/null)" != "$want" ]; then
-        # the MPC kernel is independent of the other two: it compiles in a second process meanwhile
+        # the MPC kernel is independent of the other two: it compiles in a process of its own meanwhile
         local mpc failed=0
         "$venv/bin/python" -m aselib.control.mpc & mpc=$!
-        "$venv/bin/python" -m aselib.structures.compile_kernels &&
-            "$venv/bin/python" -m aselib.aircraft.bwb.compiled || failed=1
+        "$venv/bin/python" -m aselib.aircraft.bwb.compiled --set-up || failed=1
         wait "$mpc" || failed=1
         [ "$failed" -eq 1 ] && return 1
         echo "$want" > "$venv/.kernels.stamp"

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import glob
 import os
+import subprocess
 import sys
 import time
 
@@ -187,12 +188,12 @@ class CompiledResidual:
         ns = m.ns
         dtype = np.result_type(x, u, float) if wg is None and wgd is None else np.result_type(x, u, wg, wgd, float)
         dtype = np.dtype(complex) if np.issubdtype(dtype, np.complexfloating) else np.dtype(float)
-        X = np.ascontiguousarray(x, dtype=dtype)
+        X = _writable(np.ascontiguousarray(x, dtype=dtype))
         U = _batch(u, (Bn, m.nu), dtype)
         WG = np.zeros((Bn, ns), dtype) if wg is None else _batch(wg, (Bn, ns), dtype)
         WGD = np.zeros((Bn, ns), dtype) if wgd is None else _batch(wgd, (Bn, ns), dtype)
         Rb = m.body_rotation(X)
-        up = np.ascontiguousarray(Rb[:, 2, :], dtype=dtype)
+        up = _writable(np.ascontiguousarray(Rb[:, 2, :], dtype=dtype))
         xdot = np.empty((Bn, m.nx), dtype)
         Q = np.empty((Bn, m.nf + m.nrb), dtype)
         a = self._args
@@ -295,56 +296,196 @@ def _step_attitude(model):
     return None
 
 
+def _writable(a):
+    """`a` (C-contiguous) itself if writable, else a copy: numba compiles a separate specialisation of the kernel
+    for a read-only array argument (a broadcast, a view of a constant), about 15 s of CPU at its first use, which
+    the set-up step (:func:`compile_kernels`) does not cache; with every argument writable the two it compiles
+    serve every call."""
+    return a if a.flags.writeable else a.copy()
+
+
 def _batch(a, shape, dtype):
-    """`a` as a C-contiguous array of `shape` and `dtype` (broadcast only when needed: this runs every step)."""
+    """`a` as a writable C-contiguous array of `shape` and `dtype` (broadcast only when needed: this runs every
+    step)."""
     a = np.asarray(a, dtype=dtype)
     if a.shape != shape:
         a = np.broadcast_to(a, shape)
-    return np.ascontiguousarray(a)
+    return _writable(np.ascontiguousarray(a))
 
 
-def compile_kernels() -> float:
+#: the set-up step's parts: everything, the real residual and the step loop (which calls it), the complex residual
+PARTS = ("all", "real", "complex")
+
+
+def drop_cache() -> None:
+    """Remove the flight kernel's cached machine code (numba keys it by _flight_kernels.py only, not by the
+    kinematics kernel it calls: see :func:`compile_kernels`)."""
+    cache = os.path.join(os.path.dirname(sys.modules[flight_residual.__module__].__file__), "__pycache__")
+    for path in glob.glob(os.path.join(cache, "_flight_kernels.*.nb[ic]")):
+        os.remove(path)
+
+
+def compile_kernels(part: str = "all") -> float:
     """Compile (or load from numba's cache) the flight residual kernel for real and complex states and the
     simulation's step loop.
 
     numba keys its cache by the kernel's own file, not by the kinematics kernel it calls
     (aselib.structures._strain_kernels): the set-up step therefore drops this kernel's cached machine code first
-    (it runs when either file has changed), so a stale copy cannot outlive a change of the kinematics. In a process
-    that has already loaded the kernel the cache is left alone.
+    (it runs when either file has changed), so a stale copy cannot outlive a change of the kinematics. With `part`
+    "all", in a process that has not loaded the kernel yet, this drops it; in a process that has, the cache is left
+    alone; the parts "real" and "complex" leave it alone (:func:`set_up` drops it once before it starts both).
+
+    Parameters
+    ----------
+    part : {"all", "real", "complex"}, optional
+        Which specialisations: all, the real residual and the step loop, or the complex residual. Default all.
+
+    Returns
+    -------
+    float
+        Wall-clock seconds taken, s.
+
+    Raises
+    ------
+    ValueError
+        For an unknown `part`.
+    """
+    from aselib.aircraft.bwb.variants import ModelSettings
+    from aselib.datafile import REPO_ROOT
+
+    if part not in PARTS:
+        raise ValueError(f"part must be one of {PARTS}, got {part!r}")
+    start = time.perf_counter()
+    if part == "all" and not flight_residual.signatures:        # a fresh process: nothing of the kernel loaded yet
+        drop_cache()
+    model = ModelSettings(6096.0, n_inflow=2).build(flight.load_model_data(REPO_ROOT / "data" / "09_bwb_lqr_model.yaml"))
+    res = CompiledResidual(model)
+    central = CompiledResidual(model, jdot="central")                  # the reference's central difference
+    x = model.state(model.beam.eps0[model.free], 0.05, 100.0)
+    if part != "complex":
+        res.evaluate(x, np.zeros(model.nu))
+        res.evaluate(x + 1e-3, np.zeros(model.nu))                    # non-zero strain rates
+        central.evaluate(x + 1e-3, np.zeros(model.nu))
+    if part != "real":
+        res.evaluate(x + 1e-30j, np.zeros(model.nu))
+        central.evaluate(x + 1e-30j, np.zeros(model.nu))
+    if part != "complex":
+        # the step loop, with the argument types simulate passes (zero step matrices: the state stays put)
+        n, na = 1, model.nx + model.nc
+        X = np.concatenate([x, np.zeros(model.nc)])[None]
+        res.run_steps(0, 1, True, np.zeros(n, np.int64), X, np.zeros((n, 2, na)), np.zeros((n, na, na)), X.copy(),
+                      np.full(n, 0.05), np.zeros((n, 2, model.ns)), np.zeros((n, 2, model.ns)),
+                      np.zeros((n, model.nu)), np.zeros((n, model.nc, model.nx)), x[None].copy(), 0.0025, 0.5, 0.02,
+                      0.2, 2.0, 2.0, np.zeros(n, np.int64), np.zeros(n), np.zeros(n, np.int64), np.zeros(n, bool),
+                      np.zeros(n, np.int64), np.zeros(n, np.int64))
+    return time.perf_counter() - start
+
+
+def compile_part(part: str) -> float:
+    """The strain-beam kernels (aselib.structures.compile_kernels) and then the flight kernels of one part, their
+    cache reads and writes under :func:`aselib.structures.numba_cache.cache_lock` (another process may compile the
+    other part at the same time).
+
+    Parameters
+    ----------
+    part : {"all", "real", "complex"}
+        As :func:`compile_kernels`.
 
     Returns
     -------
     float
         Wall-clock seconds taken, s.
     """
-    from aselib.aircraft.bwb.variants import ModelSettings
-    from aselib.datafile import REPO_ROOT
+    from aselib.structures.numba_cache import cache_lock
+    from aselib.structures import compile_kernels as strain_kernels
 
     start = time.perf_counter()
-    cache = os.path.join(os.path.dirname(sys.modules[flight_residual.__module__].__file__), "__pycache__")
-    if not flight_residual.signatures:        # a fresh process: nothing of the kernel loaded yet
-        for path in glob.glob(os.path.join(cache, "_flight_kernels.*.nb[ic]")):
-            os.remove(path)
-    model = ModelSettings(6096.0, n_inflow=2).build(flight.load_model_data(REPO_ROOT / "data" / "09_bwb_lqr_model.yaml"))
-    res = CompiledResidual(model)
-    x = model.state(model.beam.eps0[model.free], 0.05, 100.0)
-    res.evaluate(x, np.zeros(model.nu))
-    res.evaluate(x + 1e-3, np.zeros(model.nu))                    # non-zero strain rates
-    res.evaluate(x + 1e-30j, np.zeros(model.nu))
-    central = CompiledResidual(model, jdot="central")                  # the reference's central difference
-    central.evaluate(x + 1e-3, np.zeros(model.nu))
-    central.evaluate(x + 1e-30j, np.zeros(model.nu))
-    # the step loop, with the argument types simulate passes (zero step matrices: the state stays put)
-    n, na = 1, model.nx + model.nc
-    X = np.concatenate([x, np.zeros(model.nc)])[None]
-    res.run_steps(0, 1, True, np.zeros(n, np.int64), X, np.zeros((n, 2, na)), np.zeros((n, na, na)), X.copy(),
-                  np.full(n, 0.05), np.zeros((n, 2, model.ns)), np.zeros((n, 2, model.ns)), np.zeros((n, model.nu)),
-                  np.zeros((n, model.nc, model.nx)), x[None].copy(), 0.0025, 0.5, 0.02, 0.2, 2.0, 2.0,
-                  np.zeros(n, np.int64), np.zeros(n), np.zeros(n, np.int64), np.zeros(n, bool), np.zeros(n, np.int64),
-                  np.zeros(n, np.int64))
+    with cache_lock():
+        strain_kernels.compile_kernels(part)
+        compile_kernels(part)
     return time.perf_counter() - start
 
 
+def uncached_kernels() -> list[str]:
+    """The set-up's specialisations that this process compiled instead of loading them from the cache (after
+    :func:`compile_kernels` and the strain-beam kernels' own set-up, in a fresh process: none when the cache is
+    complete).
+
+    Returns
+    -------
+    list of str
+        "function(first argument's type)" of each specialisation compiled here.
+    """
+    from aselib.structures.strain_beam import station_kinematics
+
+    return [f"{kernel.__name__}({signature[0] if len(signature) else ''})"
+            for kernel in (station_kinematics, flight_residual, ros2_run)
+            for signature in kernel.stats.cache_misses]
+
+
+def set_up() -> float:
+    """The set-up step (``./ase.sh setup``): drop the flight kernel's cache, compile the real part (the real
+    strain-beam and flight kernels, the step loop) and the complex part in two processes at once, then check in a
+    third, fresh, process that every specialisation loads from the cache (it compiles whatever does not, and says
+    so on stderr).
+
+    Returns
+    -------
+    float
+        Wall-clock seconds taken, s.
+
+    Raises
+    ------
+    RuntimeError
+        If a part's process or the check fails.
+    """
+    start = time.perf_counter()
+    drop_cache()
+    command = [sys.executable, "-m", "aselib.aircraft.bwb.compiled"]
+    parts = {part: subprocess.Popen(command + ["--part", part]) for part in ("real", "complex")}
+    failed = [part for part, process in parts.items() if process.wait() != 0]
+    if failed:
+        raise RuntimeError(f"the flight kernels' {' and '.join(failed)} part failed to compile (output above)")
+    if subprocess.run(command + ["--check"]).returncode != 0:
+        raise RuntimeError("the check of the kernels' cache failed (output above)")
+    return time.perf_counter() - start
+
+
+def _main(argv: list[str]) -> int:
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m aselib.aircraft.bwb.compiled",
+                                     description="Compile and cache the flight residual and step-loop kernels.")
+    mode = parser.add_mutually_exclusive_group()
+    mode.add_argument("--set-up", action="store_true", help="the set-up step: both parts in two processes, checked")
+    mode.add_argument("--part", choices=PARTS, help="the strain-beam and flight kernels of one part, cache locked")
+    mode.add_argument("--check", action="store_true", help="load every specialisation; compile what is not cached")
+    args = parser.parse_args(argv)
+    if args.set_up:
+        seconds = set_up()
+        what = "the real and complex parts in two processes, every specialisation cached"
+    elif args.part:
+        seconds = compile_part(args.part)
+        what = f"part {args.part}, {time.process_time():.1f} s of CPU"
+    elif args.check:
+        from aselib.structures import compile_kernels as strain_kernels
+
+        start = time.perf_counter()
+        strain_kernels.compile_kernels("all")
+        compile_kernels("real")
+        compile_kernels("complex")
+        seconds = time.perf_counter() - start
+        missed = uncached_kernels()
+        if missed:
+            print(f"warning: {len(missed)} specialisation(s) were not in the cache, compiled now: {', '.join(missed)}",
+                  file=sys.stderr)
+        what = f"checked: {'all loaded from the cache' if not missed else f'{len(missed)} compiled now'}"
+    else:
+        seconds = compile_kernels()
+        what = "compiled in this process"
+    print(f"flight residual and step-loop kernels ready ({seconds:.1f} s; {what})", file=sys.stderr)
+    return 0
+
+
 if __name__ == "__main__":
-    seconds = compile_kernels()
-    print(f"flight residual and step-loop kernels ready ({seconds:.1f} s)", file=sys.stderr)
+    sys.exit(_main(sys.argv[1:]))

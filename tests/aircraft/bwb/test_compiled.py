@@ -265,15 +265,19 @@ def test_set_up_compiles_the_real_and_the_complex_flight_kernel(bwb, trim):
     compile_kernels()
     types = {str(signature[0].dtype) for signature in flight_residual.signatures}
     assert {"float64", "complex128"} <= types
-    # what a simulation and its Jacobians call afterwards is one of those specialisations: no new compilation
-    before = len(flight_residual.signatures)
+    # what a simulation and its Jacobians call afterwards (here, with read-only and broadcast inputs, and in the
+    # tests above) is one of those two specialisations: no process compiles a third (the arrays reach the kernel
+    # writable: numba would compile another one for a read-only array, which the set-up step does not cache)
     res = CompiledResidual(bwb)
     res.evaluate(trim.x, trim.u)
-    res.evaluate(np.repeat(trim.x[None] + 1e-3, 2, axis=0), trim.u, np.ones(bwb.ns), np.ones(bwb.ns))
+    res.evaluate(np.broadcast_to(trim.x, (2, bwb.nx)), np.broadcast_to(trim.u, (1, bwb.nu)), np.ones(bwb.ns),
+                 np.ones(bwb.ns))
     res.jacobians(trim.x, trim.u, gust=False)
-    assert len(flight_residual.signatures) == before
+    res.jacobians(trim.x, trim.u)
+    assert sorted(str(signature[0].dtype) for signature in flight_residual.signatures) == ["complex128", "float64"]
     # and the step loop's one specialisation
     assert len(ros2_run.signatures) == 1
     t = np.arange(0.0, 0.01, 0.0025)
     simulate(bwb, [GustCase(bwb.linearize(trim), None)], t)
     assert len(ros2_run.signatures) == 1
+    assert len(flight_residual.signatures) == 2
