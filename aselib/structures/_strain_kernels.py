@@ -235,61 +235,6 @@ def station_kinematics(eps, elem_length, parent, parent_at_end, G, ancestors, st
 
 
 @njit(cache=True)
-def station_twists(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series,
-                   limit, eta_out):
-    """Fill eta_out (B, n_st, 6) with the body twists J(eps) (eps_dot, beta) of the stations, without forming J.
-
-    rates (B, 4 n_el) are the strain rates (zero for a strain left out of J), base_twist (B, 6) the base frame's
-    body twist (zero in the components that are not free). The same element and station passes as
-    station_kinematics (:func:`element_frames`, :func:`station_frame`), summed before the adjoint:
-    eta = Ad_{H^-1} (sum over ancestors of Z_e eps_dot_e + O eps_dot_el + beta), a few 6-vectors per station
-    instead of the columns of J (for the strain-rate derivative of the Jacobians along eps_dot, which needs
-    J(eps +- h eps_dot) only through these products)."""
-    n_batch, n_el = eps.shape[0], elem_length.shape[0]
-    n_st = st_elem.shape[0]
-    dt = eta_out.dtype
-    xi = np.zeros((n_el, 6), dtype=dt)
-    H_start = np.zeros((n_el, 4, 4), dtype=dt)
-    H_end = np.zeros((n_el, 4, 4), dtype=dt)
-    Z = np.zeros((n_el, 6, 4), dtype=dt)
-    Zr = np.zeros((n_el, 6), dtype=dt)            # Z_e eps_dot_e: the base-frame twist element e's rates give
-    Vs = np.zeros((n_el, 6), dtype=dt)            # sum over the ancestors of each element
-    E = np.zeros((4, 4), dtype=dt)
-    T = np.zeros((6, 6), dtype=dt)
-    AdT = np.zeros((6, 6), dtype=dt)
-    Ad_start = np.zeros((n_el, 6, 6), dtype=dt)
-    Ad = np.zeros((6, 6), dtype=dt)
-    Hs = np.zeros((4, 4), dtype=dt)
-    O = np.zeros((6, 4), dtype=dt)
-    V = np.zeros(6, dtype=dt)
-    work = np.zeros((9, 3, 3), dtype=dt)
-    for bi in range(n_batch):
-        element_frames(eps[bi], elem_length, parent, parent_at_end, G, series, limit, xi, H_start, H_end, Ad_start,
-                       Z, E, T, AdT, work)
-        for el in range(n_el):
-            for i in range(6):
-                acc = 0.0 * xi[0, 0]
-                for c in range(4):
-                    acc += Z[el, i, c] * rates[bi, 4 * el + c]
-                Zr[el, i] = acc
-        ancestor_sums(Zr, ancestors, Vs)
-        for k in range(n_st):
-            el, s = st_elem[k], st_s[k]
-            station_frame(xi[el], s, H_start[el], Ad_start[el], series, limit, Hs, O, E, T, AdT, work)
-            for i in range(6):
-                acc = Vs[el, i] + base_twist[bi, i]
-                for c in range(4):
-                    acc += O[i, c] * rates[bi, 4 * el + c]
-                V[i] = acc
-            adjoint(Hs, Ad, True, work[8])
-            for i in range(6):
-                acc = 0.0 * xi[0, 0]
-                for r in range(6):
-                    acc += Ad[i, r] * V[r]
-                eta_out[bi, k, i] = acc
-
-
-@njit(cache=True)
 def ancestor_sums(per_element, ancestors, out):
     """out[e] = sum of per_element[e2] over the (strict) ancestors e2 of e: the base-frame twist at the start of
     every element from the elements above it (per_element (n_el, 6), ancestors[e, e2] as station_kinematics)."""
@@ -466,11 +411,10 @@ def twist_rate_bias(xi, elem_length, Ad_start, Zr, Vst, r_el, ancestors, st_elem
 
 
 @njit(cache=True)
-def station_twist_rates(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s,
-                        series, limit, eta_out, bias_out):
-    """Fill eta_out (B, n_st, 6) with the stations' twists J(eps) zeta (as :func:`station_twists`) and bias_out
-    (B, n_st, 6) with J_dot zeta = d/dtau J(eps + tau eps_dot) zeta (:func:`twist_rate_bias`), zeta the strain
-    rates `rates` (B, 4 n_el; eps_dot, zero for held strains) and the base twist `base_twist` (B, 6)."""
+def _twists_pass(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series,
+                 limit, eta_out, bias_out, with_bias):
+    """The stations' twists into eta_out and, if with_bias, their J_dot zeta into bias_out: the one element and
+    station pass of :func:`station_twists` and :func:`station_twist_rates` (see there)."""
     n_batch, n_el = eps.shape[0], elem_length.shape[0]
     n_st = st_elem.shape[0]
     dt = eta_out.dtype
@@ -478,9 +422,9 @@ def station_twist_rates(eps, rates, base_twist, elem_length, parent, parent_at_e
     H_start = np.zeros((n_el, 4, 4), dtype=dt)
     H_end = np.zeros((n_el, 4, 4), dtype=dt)
     Z = np.zeros((n_el, 6, 4), dtype=dt)
-    Zr = np.zeros((n_el, 6), dtype=dt)
+    Zr = np.zeros((n_el, 6), dtype=dt)            # Z_e eps_dot_e: the base-frame twist element e's rates give
     r_el = np.zeros((n_el, 4), dtype=dt)
-    Vs = np.zeros((n_el, 6), dtype=dt)
+    Vs = np.zeros((n_el, 6), dtype=dt)            # sum over the ancestors of each element
     dZr = np.zeros((n_el, 6), dtype=dt)
     dVs = np.zeros((n_el, 6), dtype=dt)
     E = np.zeros((4, 4), dtype=dt)
@@ -518,5 +462,31 @@ def station_twist_rates(eps, rates, base_twist, elem_length, parent, parent_at_e
                 for r in range(6):
                     acc += Adinv[k, i, r] * V[r]
                 eta_out[bi, k, i] = acc
-        twist_rate_bias(xi, elem_length, Ad_start, Zr, Vs, r_el, ancestors, st_elem, st_s, O, Adinv, eta_out[bi],
-                        series, limit, dZr, dVs, bias_out[bi])
+        if with_bias:
+            twist_rate_bias(xi, elem_length, Ad_start, Zr, Vs, r_el, ancestors, st_elem, st_s, O, Adinv,
+                            eta_out[bi], series, limit, dZr, dVs, bias_out[bi])
+
+
+@njit(cache=True)
+def station_twists(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series,
+                   limit, eta_out):
+    """Fill eta_out (B, n_st, 6) with the body twists J(eps) (eps_dot, beta) of the stations, without forming J.
+
+    rates (B, 4 n_el) are the strain rates (zero for a strain left out of J), base_twist (B, 6) the base frame's
+    body twist (zero in the components that are not free). The same element and station passes as
+    station_kinematics (:func:`element_frames`, :func:`station_frame`), summed before the adjoint:
+    eta = Ad_{H^-1} (sum over ancestors of Z_e eps_dot_e + O eps_dot_el + beta), a few 6-vectors per station
+    instead of the columns of J (for the strain-rate derivative of the Jacobians along eps_dot, which needs
+    J(eps +- h eps_dot) only through these products). :func:`station_twist_rates` without J_dot zeta."""
+    _twists_pass(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series,
+                 limit, eta_out, eta_out, False)
+
+
+@njit(cache=True)
+def station_twist_rates(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s,
+                        series, limit, eta_out, bias_out):
+    """Fill eta_out (B, n_st, 6) with the stations' twists J(eps) zeta (as :func:`station_twists`) and bias_out
+    (B, n_st, 6) with J_dot zeta = d/dtau J(eps + tau eps_dot) zeta (:func:`twist_rate_bias`), zeta the strain
+    rates `rates` (B, 4 n_el; eps_dot, zero for held strains) and the base twist `base_twist` (B, 6)."""
+    _twists_pass(eps, rates, base_twist, elem_length, parent, parent_at_end, G, ancestors, st_elem, st_s, series,
+                 limit, eta_out, bias_out, True)
