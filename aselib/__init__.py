@@ -10,7 +10,7 @@ The package is layered; every import points down this list (``tests/test_archite
 ``aselib.structures``
     ``beams`` (linear 3-D finite-element beams), ``corotational_beam`` (large rotations in 2-D), ``strain_beam``
     (the strain-based geometrically nonlinear beam; its kinematics compiled in the private ``_strain_kernels``,
-    ahead of time by ``compile_kernels``).
+    ahead of time by ``compile_kernels``), ``numba_cache`` (numba's cache written by two compiling processes).
 ``aselib.aero``
     ``unsteady`` (Theodorsen, R. T. Jones lags), ``onera`` (dynamic stall), ``strip`` (strips with Peters inflow on a
     strain-based beam), ``vortex_lattice`` (Weissinger lattice of straight-tapered surfaces, Glauert flaps), ``era``
