@@ -521,7 +521,17 @@ def _check_specs(specs, plant: GeneralizedPlant, n_vertices: int = 1) -> list[Ch
 
 
 class _Design:
-    """The cvxpy problem: the LMIs of every spec at every vertex with one X and one gain variable."""
+    """The cvxpy problem: the LMIs of every spec at every vertex with one X and one gain variable.
+
+    Some of these LMIs are implied by others and are kept on purpose: X > 0 (a principal submatrix of every
+    [[X, (C_c X)'], [C_c X, Q]] > 0), and the Lyapunov LMI of an H2/Hg channel whose inputs another H2/Hg channel at
+    the same vertex also sees (a principal submatrix of that channel's). Without them the problem is the same, but
+    Clarabel's path is not, and on notebook 04's problems it was not reliably cheaper: dropping the implied Lyapunov
+    LMIs made the polytope's infeasibility certificate cheaper but sent the robust mixed design's re-solves in
+    Lyapunov coordinates into numerical failures (more solves in all); without X > 0 each iteration of the
+    polytope problem cost more; the Schur-complement form of [[F, B], [B', -I]] < 0 (F + B B' < 0, smaller cones)
+    turned that certificate into an inaccurate one. Clarabel's time on these problems is its KKT factorisation.
+    """
 
     def __init__(self, plants, specs, method, margin, X_fixed=None, drop_bounds=(), x_max=None):
         P0 = plants[0]
