@@ -38,8 +38,9 @@
 # * **Time responses come from the nonlinear model** (`aselib.aircraft.bwb.simulation`): the ROS2 Rosenbrock W-method
 #   on a fixed 2.5 ms grid with the closed-loop linearisation as its matrix, recomputed after large motion (the
 #   stiff high bending and torsion modes are damped out, not resolved), the independent runs split into a few
-#   lockstep batches that run in parallel processes, as the sweeps do (`aselib.pipeline.sweep.map_cases`; a case's
-#   response does not depend on the split or on where it runs), the LQR in the loop
+#   lockstep batches that run in parallel processes, as the sweeps do (`aselib.pipeline.sweep`: one pool of
+#   processes, started once for all of them; a case's response does not depend on the split or on where it runs),
+#   the LQR in the loop
 #   with the elevon command clipped at ±30 deg about trim and a 20 ms first-order elevon servo (assumptions: the
 #   thesis prints no limit and models no actuator; without a servo the LQR loop has a 3e5 rad/s pole and a clipped
 #   elevon turns it into a bang-bang loop that fixed-step integration does not follow; with it the closed-loop
@@ -142,13 +143,15 @@ from aselib.aircraft.bwb import flight as ff
 from aselib.aircraft.bwb import simulation as fsim
 from aselib.aircraft.bwb import thesis_cases as tc
 from aselib.aircraft.bwb import whole_aircraft as ff6
+from aselib.aircraft.bwb.compiled import CompiledResidual
 from aselib.aircraft.bwb.variants import ModelSettings
 from aselib.pipeline.compare import PORTABLE_ATOL_SCALE
 from aselib.dynamics.gusts import dryden_scales
 from aselib.pipeline.outputs import DATA_DIR, NotebookOutputs
-from aselib.pipeline.sweep import map_cases
+from aselib.pipeline.sweep import WorkerPool
 
 out = NotebookOutputs("09_bwb_lqr")
+SWEEPS = WorkerPool()          # the processes of every sweep below, started once (none on a single core)
 MODEL = DATA_DIR / "09_bwb_lqr_model.yaml"
 DATA = ff.load_model_data(MODEL)
 clock = time.perf_counter()
@@ -229,10 +232,16 @@ for i, (f, ref) in enumerate(zip(antisymmetric_hz, UM_NAST_ANTISYMMETRIC_HZ)):
 # ## Calibration: the wing flat-bending factor against the 112 m/s instability
 # For each factor the first speed at which an oscillatory root (|Im| > 1 rad/s) enters the right half plane is
 # found on a grid and refined by Brent's method (each point a Newton trim and an exact linearisation).
+# The stability sweeps of this notebook (these searches, the validation, gap and sensitivity studies, the root loci)
+# evaluate the residual and its complex-step Jacobians by the compiled kernel (`aselib.aircraft.bwb.compiled`), the
+# same equations as the numpy statement of the model to round-off (1e-11; the speeds found agree to about 1e-8 m/s,
+# tests) and about four times faster; the trims and linear models from which the LQR designs and the nonlinear runs
+# start are the numpy reference's, as before (the Dryden closed-loop runs follow their round-off).
 
 # %%
 cal = ff.calibrate_flat_bending(build, calibration_factors, target_instability_speed, calibration_search_speeds,
-                                xtol=calibration_xtol, mapper=map_cases)     # the factors in parallel processes
+                                xtol=calibration_xtol, mapper=SWEEPS.map,     # the factors in parallel processes
+                                make_evaluator=CompiledResidual)
 fig, ax = plt.subplots(figsize=(7, 4.2))
 ax.plot(cal.factors, cal.speeds, "o-", label="instability speed (ours)")
 ax.axhline(target_instability_speed, color="k", ls="--", lw=1, label="thesis: 112 m/s")
@@ -293,8 +302,9 @@ READINGS_SL = {"flow-normal section, chord streamwise (the peers', default)": ()
                "beam-normal section, chord streamwise (the earlier default)": ("beam_normal",),
                "flow-normal section, chord normal to the reference line": ("chord_normal",),
                "beam-normal section, chord normal to the reference line": ("beam_normal", "chord_normal")}
-found_sl = dict(zip(READINGS_SL, map_cases(lambda changes: ff.instability_speed_search(
-    build(1.0, SEA_BASE.with_changes(*changes)), validation_search_speeds, xtol=calibration_xtol),
+found_sl = dict(zip(READINGS_SL, SWEEPS.map(lambda changes: ff.instability_speed_search(
+    build(1.0, SEA_BASE.with_changes(*changes)), validation_search_speeds, xtol=calibration_xtol,
+    make_evaluator=CompiledResidual),
     list(READINGS_SL.values()))))
 (U_sl, w_sl), (U_sl_b, w_sl_b), (U_sl_n, w_sl_n), (U_sl_bn, w_sl_bn) = found_sl.values()
 NORMAL_SL = SEA_BASE.with_changes("chord_normal")
@@ -351,7 +361,6 @@ print(f"sea level, factor 1: " + "; ".join(f"{n}: {U:.1f} m/s at {w:.1f} rad/s" 
 
 # %%
 from aselib.aircraft.bwb import peers
-from aselib.pipeline.sweep import map_cases
 
 PEER = peers.load_peer_data(DATA_DIR / "09_bwb_lqr_peers.yaml")
 um_cross = PEER.umnast_crossing()
@@ -364,8 +373,9 @@ out.result("bwb.validation.peers.umnast_structural_damping", float(np.median(c_u
            note=f"c of C = c K implied by UM/NAST's 13.8 Hz antisymmetric mode, 30-120 m/s ({c_umnast.min():.3g}-"
                 f"{c_umnast.max():.3g} s); ours {structural_damping_s:g} s")
 BEAM_SL = SEA_BASE.with_changes("beam_normal")          # the gap study starts from the beam-normal section
-GAP = {r.name: r for r in map_cases(peers.gap_case_instability,
-                                    [(name, BEAM_SL, DATA, peer_gap_search_speeds, calibration_xtol, 130.0)
+GAP = {r.name: r for r in SWEEPS.map(peers.gap_case_instability,
+                                    [(name, BEAM_SL, DATA, peer_gap_search_speeds, calibration_xtol, 130.0,
+                                      CompiledResidual)
                                      for name in peer_gap_cases])}
 gap_base = GAP["baseline"].speed
 um_aoa, um_elev = (float(np.interp(130.0, PEER.speeds, v)) for v in (PEER.trim_aoa_deg, PEER.trim_elevon_deg))
@@ -403,10 +413,10 @@ out.table("peers_trim", ["speed (m/s)", "UM/NAST AoA (deg)", "UM/NAST elevon (de
 # ours read as UM/NAST's table is read: the growth of the 40-60 rad/s roots on its 5 m/s grid, interpolated
 um_like = peers.GAP_CASES["flow_normal+damping_umnast"].build(BEAM_SL, DATA)
 grid = [U for U in PEER.speeds if 125.0 <= U <= 145.0]
-growth, start = [], None
+growth, start, um_residual = [], None, CompiledResidual(um_like)
 for U in grid:
-    start = um_like.trim(U, start=start)
-    r = ff.open_loop_roots(um_like, start)
+    start = um_like.trim(U, start=start, evaluator=um_residual)
+    r = ff.open_loop_roots(um_like, start, um_residual)
     growth.append(float(r.real[(np.abs(r.imag) > 40.0) & (np.abs(r.imag) < 60.0)].max()))
 ours_grid = peers.crossing_bracket(grid, growth)
 out.result("bwb.validation.gap.umnast_grid_crossing", ours_grid.speed, "m/s",
@@ -465,8 +475,9 @@ SENSITIVITY = [("baseline (factor 1, 6096 m)", float(cal.speeds[list(cal.factors
                 float(cal.frequencies[list(cal.factors).index(1.0)]), False),
                ("sea level", U_sl, w_sl, True), ("sea level; " + NORMAL_SL.describe(), U_sl_n, w_sl_n, True),
                ("sea level; " + BEAM_SL.describe(), U_sl_b, w_sl_b, True)]
-found = map_cases(lambda changes: ff.instability_speed_search(HEADLINE.with_changes(*changes).build(DATA),
-                                                               search_grid, xtol=sensitivity_xtol), sensitivity_cases)
+found = SWEEPS.map(lambda changes: ff.instability_speed_search(HEADLINE.with_changes(*changes).build(DATA),
+                                                               search_grid, xtol=sensitivity_xtol,
+                                                               make_evaluator=CompiledResidual), sensitivity_cases)
 SENSITIVITY += [(HEADLINE.with_changes(*changes).describe(), U, w, "sea_level" in changes)
                 for changes, (U, w) in zip(sensitivity_cases, found)]
 print(f"sensitivity cases done; {time.perf_counter() - clock:.1f} s so far")
@@ -598,7 +609,7 @@ print(f"roll kick: bank {bank.min():.2f} to {bank.max():.2f} deg, heading {headi
 # ## Root locus 100 → 125 m/s (thesis figures 2.6–2.7)
 
 # %%
-rl = ff.root_locus(model, root_locus_speeds, trim_start=trims[110.0])
+rl = ff.root_locus(model, root_locus_speeds, trim_start=trims[110.0], make_evaluator=CompiledResidual)
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(7, 4.2))
 cmap = plt.get_cmap("viridis")
 for k, (U, r) in enumerate(zip(rl.speeds, rl.roots)):
@@ -709,7 +720,7 @@ RUN_OPTIONS = dict(control_limit=np.radians(elevon_limit_deg), actuator_time=ele
 dryden_cl = [(U, c) for (kind, U, loop), c in zip(keys, cases) if kind == "dryden" and loop == "cl"]
 clock_sim = time.perf_counter()
 runs = tc.simulate_parallel(model, cases + [tc.twin_case(model, c, twin_strain_rate) for _, c in dryden_cl], t,
-                           simulation_batches, mapper=map_cases, **RUN_OPTIONS)
+                           simulation_batches, mapper=SWEEPS.map, **RUN_OPTIONS)
 runs, twin_runs = runs[:len(cases)], runs[len(cases):]
 print(f"{len(cases)} nonlinear runs of {t_end:g} s and {len(twin_runs)} twins, in parallel: "
       f"{time.perf_counter() - clock_sim:.1f} s wall")
@@ -895,10 +906,12 @@ for key, (ol, cl) in responses.items():
 
 # %%
 cal_sl = ff.calibrate_flat_bending(lambda f: build(f, SEA_LEVEL), sea_level_factors, target_instability_speed,
-                                   sea_level_search_speeds, xtol=calibration_xtol, mapper=map_cases)
+                                   sea_level_search_speeds, xtol=calibration_xtol, mapper=SWEEPS.map,
+                                   make_evaluator=CompiledResidual)
 STREAM_SL = ModelSettings(0.0, n_inflow=n_inflow, stiffness_damping=structural_damping_s)
-stream_sl = [(1.0, U_sl, w_sl)] + [(f, *found) for f, found in zip(sea_level_streamwise_factors, map_cases(
-    lambda f: ff.instability_speed_search(build(f, STREAM_SL), sea_level_search_speeds, xtol=calibration_xtol),
+stream_sl = [(1.0, U_sl, w_sl)] + [(f, *found) for f, found in zip(sea_level_streamwise_factors, SWEEPS.map(
+    lambda f: ff.instability_speed_search(build(f, STREAM_SL), sea_level_search_speeds, xtol=calibration_xtol,
+                                          make_evaluator=CompiledResidual),
     sea_level_streamwise_factors))]
 fig, ax = plt.subplots(figsize=(7, 4.2))
 ax.plot(cal_sl.factors, cal_sl.speeds, "o-", label="sea level, chord normal (the scenario)")
@@ -943,7 +956,8 @@ scaled_sl = {}                 # the printed 120 and 125 m/s are post-flutter he
 lins_sl = {U: model_sl.linearize(tr) for U, tr in trims_sl.items()}
 lqrs_sl = {U: ff.strain_lqr(lin, bryson_max_strain, bryson_max_strain_rate, max_el, q_weight=q_weight)
            for U, lin in lins_sl.items()}
-rl_sl = ff.root_locus(model_sl, sea_level_root_locus_speeds, trim_start=trims_sl[110.0])
+rl_sl = ff.root_locus(model_sl, sea_level_root_locus_speeds, trim_start=trims_sl[110.0],
+                      make_evaluator=CompiledResidual)
 out.table("sea_level_root_locus_summary", ["speed (m/s)", "max Re slow roots (1/s)", "max Re |Im|>1 (1/s)",
                                            "its |Im| (rad/s)"],
           [[p.speed, p.slow_max_real, p.oscillatory_max_real, p.oscillatory_frequency]
@@ -965,7 +979,7 @@ print(f"sea level scenario: trims, root locus and closed-loop studies; {time.per
 cases_sl, keys_sl = tc.thesis_cases(model_sl, lins_sl, lqrs_sl, t, CASES, scaled_sl)   # same gusts as the headline
 twins_sl = [(U, c) for (kind, U, loop), c in zip(keys_sl, cases_sl) if kind == "dryden" and loop == "cl"]
 runs_sl = tc.simulate_parallel(model_sl, cases_sl + [tc.twin_case(model_sl, c, twin_strain_rate) for _, c in twins_sl],
-                              t, simulation_batches, mapper=map_cases, **RUN_OPTIONS)     # runs and twins together
+                              t, simulation_batches, mapper=SWEEPS.map, **RUN_OPTIONS)     # runs and twins together
 runs_sl, twin_runs_sl = runs_sl[:len(cases_sl)], runs_sl[len(cases_sl):]
 sims_sl = dict(zip(keys_sl, runs_sl))
 responses_sl = {(k, U): (sims_sl[(k, U, "ol")], sims_sl[(k, U, "cl")]) for k, U, loop in keys_sl if loop == "cl"}
@@ -1188,4 +1202,5 @@ out.table("what_moved", ["result", "before (previous version)", "now", "why"], r
                   "the compiled residual's exact strain-rate term), and why")
 
 # %%
+SWEEPS.close()
 out.finish()

@@ -143,7 +143,84 @@ def _dask_client(address: str):
     return Client(address, set_as_default=False)
 
 
-def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, client=None) -> list:
+class WorkerPool:
+    """Local worker processes kept for all the sweeps of one notebook: :meth:`map` is :func:`map_cases`, but the
+    processes start once, at the first sweep that needs them, instead of once per sweep (a spawned worker imports
+    the libraries and loads the compiled kernels anew: some seconds of CPU each). Each case is computed by the same
+    function from the case alone, so the results do not depend on which process, or which sweep's, computed them.
+    On a Dask cluster (``client=`` or the runner's scheduler) the pool stays unused and the cases go there.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Processes (default: :func:`local_workers`); with one, every sweep runs in this process.
+
+    Raises
+    ------
+    SweepError
+        If `workers` is below 1.
+    """
+
+    def __init__(self, workers: int | None = None):
+        self.workers = local_workers() if workers is None else int(workers)
+        if self.workers < 1:
+            raise SweepError(f"workers must be >= 1, got {workers}")
+        self._executor = None
+        self._record_root: str | None = None
+        self.starts = 0                       # how many times the processes were started (one unless closed)
+
+    def map(self, func: Callable, cases: Iterable, *, client=None) -> list:
+        """:func:`map_cases` on this pool's processes.
+
+        Parameters
+        ----------
+        func : callable
+            Takes one case, returns its result (both picklable by cloudpickle).
+        cases : iterable
+            The cases.
+        client : distributed.Client, optional
+            Run on this Dask client instead (as :func:`map_cases`).
+
+        Returns
+        -------
+        list
+            ``func(case)`` for each case, in case order.
+        """
+        return map_cases(func, cases, client=client, pool=self)
+
+    def _executor_for(self, record_root: str | None):
+        """The running executor, started now if needed (anew if the read record's folder changed or a worker died,
+        which breaks a process pool for good)."""
+        if self._executor is not None and (record_root != self._record_root or getattr(self._executor, "_broken",
+                                                                                        False)):
+            self.close()
+        if self._executor is None:
+            import concurrent.futures as cf
+            import multiprocessing
+
+            # spawn: a kernel has threads (zmq, numba), and forking a threaded process is unsafe.
+            self._executor = cf.ProcessPoolExecutor(max_workers=self.workers,
+                                                    mp_context=multiprocessing.get_context("spawn"),
+                                                    initializer=_worker_start, initargs=(record_root,))
+            self._record_root = record_root
+            self.starts += 1
+        return self._executor
+
+    def close(self) -> None:
+        """Stop the processes (a later sweep starts them again)."""
+        if self._executor is not None:
+            self._executor.shutdown(wait=True, cancel_futures=True)
+            self._executor = None
+
+    def __enter__(self) -> "WorkerPool":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, client=None,
+              pool: WorkerPool | None = None) -> list:
     """`[func(case) for case in cases]`, computed in parallel; the results in case order.
 
     Parameters
@@ -156,6 +233,9 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
         Local processes (default: :func:`local_workers`); ignored on a Dask client.
     client : distributed.Client, optional
         Run on this Dask client; default: the runner's scheduler (``ASELIB_DASK_SCHEDULER``) if set, else local.
+    pool : WorkerPool, optional
+        Run locally on this pool's processes (kept between sweeps; its size replaces `workers`); default a pool
+        started for this call alone.
 
     Returns
     -------
@@ -192,6 +272,8 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
                 raise SweepError(f"case {index} ({_brief(cases[index])}) failed on the Dask cluster: "
                                  f"{type(exc).__name__}: {exc}") from exc
     else:
+        if pool is not None:
+            workers = pool.workers
         workers = local_workers() if workers is None else int(workers)
         if workers < 1:
             raise SweepError(f"workers must be >= 1, got {workers}")
@@ -203,15 +285,11 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
                 except Exception as exc:
                     raise SweepError(f"case {index} ({_brief(case)}) failed: {type(exc).__name__}: {exc}") from exc
             return results
-        import concurrent.futures as cf
-        import multiprocessing
-
-        # spawn: a kernel has threads (zmq, numba), and forking a threaded process is unsafe.
-        context = multiprocessing.get_context("spawn")
+        own = WorkerPool(min(workers, len(cases))) if pool is None else None
+        executor = (pool if own is None else own)._executor_for(record_root)
         outcomes = []
-        with cf.ProcessPoolExecutor(max_workers=min(workers, len(cases)), mp_context=context,
-                                    initializer=_worker_start, initargs=(record_root,)) as pool:
-            futures = [pool.submit(_run_case, payload, c, record_root) for c in case_payloads]
+        try:
+            futures = [executor.submit(_run_case, payload, c, record_root) for c in case_payloads]
             for index, future in enumerate(futures):
                 try:
                     outcomes.append(future.result())
@@ -220,6 +298,9 @@ def map_cases(func: Callable, cases: Iterable, *, workers: int | None = None, cl
                         other.cancel()
                     raise SweepError(f"case {index} ({_brief(cases[index])}) failed: {type(exc).__name__}: {exc}") \
                         from exc
+        finally:
+            if own is not None:
+                own.close()
     results = []
     for data, reads, raised in outcomes:
         results.append(cloudpickle.loads(data))

@@ -159,3 +159,51 @@ def test_a_failing_case_with_a_large_repr_is_named_briefly():
     with pytest.raises(SweepError, match=r"case 0 \(\[0, 1, 2") as caught:
         map_cases(_fails, [big], workers=1)
     assert len(str(caught.value)) < 400
+
+
+def _pid_and_square(case):
+    return os.getpid(), case * case
+
+
+def _exit_abruptly(_case):
+    os._exit(3)
+
+
+def test_a_worker_pool_keeps_its_processes_for_every_sweep_and_gives_map_cases_results():
+    """The processes start once, at the first sweep that needs them, and serve the next sweeps (the same process
+    ids, started once); the results are map_cases' in case order; a sweep that a single process can do runs here;
+    a failing case is named and leaves the pool usable; after close the next sweep starts new processes."""
+    from aselib.pipeline.sweep import WorkerPool
+
+    cases = [5, 1, 4, 2, 3]
+    with WorkerPool(2) as pool:
+        assert pool.starts == 0
+        first = pool.map(_pid_and_square, range(6))
+        second = pool.map(_pid_and_square, range(6))
+        assert [sq for _, sq in first] == [sq for _, sq in second] == [k * k for k in range(6)]
+        pids = {pid for pid, _ in first + second}
+        assert os.getpid() not in pids and 1 <= len(pids) <= 2 and pool.starts == 1
+        for a, b in zip(pool.map(eigen_case, cases), map_cases(eigen_case, cases, workers=2)):
+            assert np.array_equal(a, b)
+        assert pool.map(_pid_and_square, [7]) == [(os.getpid(), 49)]       # one case: in this process
+        with pytest.raises(SweepError, match=r"case 2 \(3\) failed.*three is not allowed"):
+            pool.map(_fails_on_three, [1, 2, 3, 4])
+        assert {pid for pid, _ in pool.map(_pid_and_square, range(4))} <= pids and pool.starts == 1
+    assert pool.starts == 1
+    again = {pid for pid, _ in pool.map(_pid_and_square, range(4))}
+    assert pool.starts == 2 and not again & pids
+    pool.close()
+    assert {pid for pid, _, _ in WorkerPool(1).map(_where, range(3))} == {os.getpid()}
+    with pytest.raises(SweepError, match="workers must be >= 1"):
+        WorkerPool(0)
+
+
+def test_a_worker_pool_whose_process_died_starts_new_ones():
+    """A worker that dies breaks a process pool for good: the sweep fails naming its case, the next one starts
+    new processes."""
+    from aselib.pipeline.sweep import WorkerPool
+
+    with WorkerPool(2) as pool:
+        with pytest.raises(SweepError, match="case 0"):
+            pool.map(_exit_abruptly, [0, 1])
+        assert [sq for _, sq in pool.map(_pid_and_square, [2, 3])] == [4, 9] and pool.starts == 2

@@ -630,7 +630,7 @@ class FlexibleAircraftBase:
 
     # -- trim ---------------------------------------------------------------------------------------------------
     def trim(self, speed: float, start: FlexibleTrim | None = None, tol: float = 1e-8, max_iter: int = 40,
-             theta_limit_deg: float = 25.0, control_limit_deg: float = 30.0) -> FlexibleTrim:
+             theta_limit_deg: float = 25.0, control_limit_deg: float = 30.0, evaluator=None) -> FlexibleTrim:
         """Level flight at `speed` by Newton on z = (free strains, theta, elevon(s) one collective, thrust share);
         equations: zero generalised force on strains and on v_y, v_z, w_x of B (in a whole-aircraft model the
         lateral ones vanish by symmetry). Exact (complex-step) Jacobian,
@@ -651,6 +651,10 @@ class FlexibleAircraftBase:
             Largest |pitch| accepted, deg. Default 25.
         control_limit_deg : float, optional
             Largest |elevon| accepted, deg. Default 30.
+        evaluator : object, optional
+            What evaluates the residual: an object with this model's ``evaluate(x, u) -> (x_dot, Q)``, e.g.
+            aselib.aircraft.bwb.compiled.CompiledResidual(model) (the same equations, equal to round-off); default
+            the model's own numpy :meth:`evaluate`, the reference.
 
         Returns
         -------
@@ -684,8 +688,9 @@ class FlexibleAircraftBase:
             Z = np.atleast_2d(Z)
             x = self.state(Z[:, :nf], Z[:, nf], speed)
             u = np.concatenate([np.repeat(Z[:, nf + 1:nf + 2], nc, axis=1), Z[:, nf + 2:nf + 3]], axis=1)
-            return self.evaluate(x, u)[1][:, self._trim_rows]
+            return residual.evaluate(x, u)[1][:, self._trim_rows]
 
+        residual = self if evaluator is None else evaluator
         scale = np.concatenate([np.full(nf, 1.0), np.full(3, 1.0)])
         r = resid(z)[0].real
         it = 0
@@ -1040,7 +1045,7 @@ class SymmetricFlexibleAircraft(FlexibleAircraftBase):
 # ---------------------------------------------------------------------------------------------------------------
 # Stability sweeps
 # ---------------------------------------------------------------------------------------------------------------
-def open_loop_roots(model: FlexibleAircraftBase, trim: FlexibleTrim) -> np.ndarray:
+def open_loop_roots(model: FlexibleAircraftBase, trim: FlexibleTrim, evaluator=None) -> np.ndarray:
     """Eigenvalues of the state matrix A at a trim: ``model.linearize(trim).eigenvalues()`` without the gust
     columns (B_w, B_wd), which the eigenvalues do not need. The columns of A are the same complex-step evaluations
     (each row of a batched residual is its own state's), so A and its eigenvalues are those of `linearize` to the
@@ -1052,13 +1057,17 @@ def open_loop_roots(model: FlexibleAircraftBase, trim: FlexibleTrim) -> np.ndarr
         The aircraft.
     trim : FlexibleTrim
         The trim.
+    evaluator : object, optional
+        What takes the Jacobians: an object with this model's ``jacobians(x, u, gust=False)``, e.g.
+        aselib.aircraft.bwb.compiled.CompiledResidual(model) (equal to round-off); default the model's numpy
+        :meth:`~FlexibleAircraftBase.jacobians`, the reference.
 
     Returns
     -------
     numpy.ndarray of complex
         The eigenvalues, 1/s.
     """
-    A, _, _, _ = model.jacobians(trim.x, trim.u, gust=False)
+    A, _, _, _ = (model if evaluator is None else evaluator).jacobians(trim.x, trim.u, gust=False)
     return linalg.eigvals(A)
 
 
@@ -1083,7 +1092,8 @@ class RootLocus:
     growth: np.ndarray           # largest real part of the oscillatory flexible roots (|imag| > min_frequency)
 
 
-def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 1.0, trim_start=None) -> RootLocus:
+def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 1.0, trim_start=None,
+               make_evaluator=None) -> RootLocus:
     """Trim and linearise at each speed (warm-started); eigenvalues; the growth rate of the flexible roots.
 
     Parameters
@@ -1096,6 +1106,9 @@ def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 
         Smallest |imag| (rad/s) of a root counted as oscillatory. Default 1.
     trim_start : FlexibleTrim, optional
         Starting point of the first trim.
+    make_evaluator : callable, optional
+        ``make_evaluator(model)`` makes the residual's evaluator of the trims and eigenvalues, as in
+        :func:`instability_speed_search`; default the model's numpy methods.
 
     Returns
     -------
@@ -1105,9 +1118,10 @@ def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 
     speeds = np.asarray(speeds, float)
     roots, trims, growth = [], [], []
     t = trim_start
+    evaluator = None if make_evaluator is None else make_evaluator(model)
     for U in speeds:
-        t = model.trim(U, start=t)
-        r = open_loop_roots(model, t)
+        t = model.trim(U, start=t, evaluator=evaluator)
+        r = open_loop_roots(model, t, evaluator)
         roots.append(r)
         trims.append(t)
         osc = np.abs(r.imag) > min_frequency
@@ -1116,7 +1130,7 @@ def root_locus(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 
 
 
 def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequency: float = 1.0,
-                             xtol: float = 0.05):
+                             xtol: float = 0.05, make_evaluator=None):
     """First speed of `speeds` (increasing grid) where an oscillatory root (|imag| > min_frequency) has a positive
     real part, refined by Brent's method on the largest real part; (speed, the frequency there). nan if none.
 
@@ -1130,6 +1144,11 @@ def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequ
         Smallest |imag| of an oscillatory root, rad/s. Default 1.
     xtol : float, optional
         Speed tolerance of Brent's method, m/s. Default 0.05.
+    make_evaluator : callable, optional
+        ``make_evaluator(model)`` makes what evaluates the residual and its Jacobians for the trims and eigenvalues
+        (an object with the model's ``evaluate`` and ``jacobians``), e.g. the class
+        aselib.aircraft.bwb.compiled.CompiledResidual (the same equations, equal to round-off, about four times
+        faster here); default the model's numpy methods, the reference.
 
     Returns
     -------
@@ -1145,12 +1164,13 @@ def instability_speed_search(model: SymmetricFlexibleAircraft, speeds, min_frequ
     # bracket's ends, the upper one trimmed from the lower one's trim as on the grid, and returns a speed it has
     # evaluated: those two points are looked up (the same trim from the same start), not computed again.
     points = {}
+    evaluator = None if make_evaluator is None else make_evaluator(model)
 
     def growth(U, start):
         key = (float(U), id(start))
         if key not in points:
-            t = model.trim(U, start=start)
-            r = open_loop_roots(model, t)
+            t = model.trim(U, start=start, evaluator=evaluator)
+            r = open_loop_roots(model, t, evaluator)
             osc = np.abs(r.imag) > min_frequency
             i = int(np.argmax(np.where(osc, r.real, -np.inf)))
             points[key] = float(r.real[i]), float(abs(r.imag[i])), t
@@ -1491,12 +1511,12 @@ class FlatBendingCalibration:
     bracketed: bool              # True when the sweep spans the target (then `factor` meets it)
 
 
-def _factor_instability(build, search_speeds, min_frequency, xtol, factor):
-    return instability_speed_search(build(factor), search_speeds, min_frequency, xtol)
+def _factor_instability(build, search_speeds, min_frequency, xtol, make_evaluator, factor):
+    return instability_speed_search(build(factor), search_speeds, min_frequency, xtol, make_evaluator)
 
 
 def calibrate_flat_bending(build, factors, target: float, search_speeds, min_frequency: float = 1.0,
-                           xtol: float = 0.05, mapper=None) -> FlatBendingCalibration:
+                           xtol: float = 0.05, mapper=None, make_evaluator=None) -> FlatBendingCalibration:
     """Instability speed (instability_speed_search) for each flat-bending factor; build(factor) makes the model.
     When the target lies between two factors' speeds, the factor is interpolated linearly between them (to be
     verified by the caller); otherwise the factor whose speed is nearest to the target is returned, bracketed
@@ -1521,6 +1541,9 @@ def calibrate_flat_bending(build, factors, target: float, search_speeds, min_fre
         Speed tolerance, m/s. Default 0.05.
     mapper : callable, optional
         ``mapper(func, factors)`` -> list in factor order; default one after another.
+    make_evaluator : callable, optional
+        Passed to :func:`instability_speed_search` (e.g. aselib.aircraft.bwb.compiled.CompiledResidual); default
+        the models' numpy methods.
 
     Returns
     -------
@@ -1533,7 +1556,7 @@ def calibrate_flat_bending(build, factors, target: float, search_speeds, min_fre
         If no factor has an instability in the search range.
     """
     factors = np.asarray(factors, float)
-    func = functools.partial(_factor_instability, build, search_speeds, min_frequency, xtol)
+    func = functools.partial(_factor_instability, build, search_speeds, min_frequency, xtol, make_evaluator)
     out = [func(f) for f in factors] if mapper is None else list(mapper(func, [float(f) for f in factors]))
     speeds = np.array([o[0] for o in out])
     freqs = np.array([o[1] for o in out])

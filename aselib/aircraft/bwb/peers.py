@@ -351,18 +351,30 @@ def gap_case_instability(job) -> GapResult:
     Parameters
     ----------
     job : tuple
-        (case name in :data:`GAP_CASES`, base ModelSettings, model data, search speeds, xtol, trim speed).
+        (case name in :data:`GAP_CASES`, base ModelSettings, model data, search speeds, xtol, trim speed), and
+        optionally a seventh entry, ``make_evaluator`` of
+        :func:`~aselib.aircraft.bwb.flight.instability_speed_search` (e.g.
+        aselib.aircraft.bwb.compiled.CompiledResidual), used for the search and the trim; default the numpy
+        residual.
 
     Returns
     -------
     GapResult
         First oscillatory instability (:func:`~aselib.aircraft.bwb.flight.instability_speed_search`) and the
         trim (root angle of attack = body angle, elevon) at the trim speed.
+
+    Raises
+    ------
+    ValueError
+        For a job of another length.
     """
     from .flight import instability_speed_search
 
-    name, base, data, speeds, xtol, trim_speed = job
+    name, base, data, speeds, xtol, trim_speed, *rest = job
+    if len(rest) > 1:
+        raise ValueError(f"a gap job has six or seven entries, got {len(job)}")
+    make_evaluator = rest[0] if rest else None
     model = GAP_CASES[name].build(base, data)
-    U, w = instability_speed_search(model, speeds, xtol=xtol)
-    tr = model.trim(trim_speed)
+    U, w = instability_speed_search(model, speeds, xtol=xtol, make_evaluator=make_evaluator)
+    tr = model.trim(trim_speed, evaluator=None if make_evaluator is None else make_evaluator(model))
     return GapResult(name, U, w, float(np.degrees(tr.theta)), float(np.degrees(tr.controls[0])))

@@ -270,3 +270,75 @@ def test_jacobians_grouped_by_column_kind_equal_the_plain_order_to_the_last_bit(
         assert Bw is None and Bwd is None
         np.testing.assert_array_equal(A, grouped[0])
         np.testing.assert_array_equal(B, grouped[1])
+
+
+class _Recording:
+    """An evaluator that forwards to another and counts the calls: shows which evaluator a sweep used."""
+
+    def __init__(self, inner):
+        self.inner, self.evaluations, self.jacobian_calls = inner, 0, 0
+
+    def evaluate(self, x, u, wg=None, wgd=None):
+        self.evaluations += 1
+        return self.inner.evaluate(x, u, wg, wgd)
+
+    def jacobians(self, x, u, gust=True):
+        self.jacobian_calls += 1
+        return self.inner.jacobians(x, u, gust=gust)
+
+
+@pytest.fixture(scope="module")
+def sea_level_small():
+    """A small sea-level BWB (two inflow states) and its plain numpy search on a coarse grid."""
+    from aselib.aircraft.bwb.flight import instability_speed_search
+
+    model = SymmetricFlexibleAircraft.from_yaml(MODEL, 0.0, n_inflow=2, stiffness_damping=1e-4)
+    return model, instability_speed_search(model, [100.0, 125.0, 150.0], xtol=0.5)
+
+
+def test_the_stability_sweeps_take_every_trim_and_eigenvalue_from_the_evaluator_given(sea_level_small):
+    """With make_evaluator the search and the root locus evaluate every trim residual and every A through the
+    evaluator made (one per sweep); forwarded to the model's own numpy methods, the results are the default ones to
+    the last bit."""
+    from aselib.aircraft.bwb.flight import instability_speed_search, root_locus
+
+    model, plain = sea_level_small
+    made = []
+
+    def make(m):
+        made.append(_Recording(m))
+        return made[-1]
+
+    found = instability_speed_search(model, [100.0, 125.0, 150.0], xtol=0.5, make_evaluator=make)
+    assert np.isfinite(plain[0]) and found == plain
+    assert len(made) == 1 and made[0].inner is model
+    assert made[0].evaluations > 0 and made[0].jacobian_calls >= 4       # two grid points and Brent's iterates
+    locus = root_locus(model, [100.0, 110.0], make_evaluator=make)
+    assert len(made) == 2 and made[1].jacobian_calls == 2 and made[1].evaluations >= 2
+    plain_locus = root_locus(model, [100.0, 110.0])
+    for a, b in zip(locus.roots, plain_locus.roots):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(locus.growth, plain_locus.growth)
+
+
+def test_the_compiled_residual_finds_the_numpy_searchs_instability_to_round_off(sea_level_small):
+    """The search by the compiled kernel (aselib.aircraft.bwb.compiled.CompiledResidual, as notebook 09's
+    stability sweeps run it) and by the numpy reference: the same instability speed and frequency far inside the
+    search's tolerance (round-off of the residual, 1e-11, moves Brent's iterates by about as much), and the
+    calibration passes the evaluator on to each factor's search."""
+    from aselib.aircraft.bwb.compiled import CompiledResidual
+    from aselib.aircraft.bwb.flight import instability_speed_search
+
+    model, plain = sea_level_small
+    compiled = instability_speed_search(model, [100.0, 125.0, 150.0], xtol=0.5, make_evaluator=CompiledResidual)
+    assert compiled[0] == pytest.approx(plain[0], abs=1e-6)
+    assert compiled[1] == pytest.approx(plain[1], abs=1e-6)
+    made = []
+
+    def make(m):
+        made.append(_Recording(CompiledResidual(m)))
+        return made[-1]
+
+    cal = calibrate_flat_bending(lambda f: model, [1.0], 112.0, [100.0, 125.0, 150.0], xtol=0.5, make_evaluator=make)
+    assert len(made) == 1 and made[0].jacobian_calls > 0
+    assert (cal.speeds[0], cal.frequencies[0]) == compiled

@@ -100,3 +100,34 @@ def test_default_section_trims_as_umnast_and_the_beam_normal_section_does_not():
         off[name] = abs(np.degrees(tr.theta) - aoa), abs(np.degrees(tr.controls[0]) - elevon)
     assert off["default"][0] < 0.05 and off["default"][1] < 0.3
     assert off["beam_normal"][0] > 0.1 and off["beam_normal"][1] > 0.7
+
+
+def test_a_gap_job_with_an_evaluator_runs_its_search_and_trim_through_it():
+    """The optional seventh entry of a gap job: the search and the reference trim go through it (the compiled
+    residual there finds the numpy reference's speed and trim to round-off); an eighth entry is refused."""
+    from aselib.aircraft.bwb.compiled import CompiledResidual
+    from aselib.aircraft.bwb.peers import gap_case_instability
+
+    data = ff.load_model_data(DATA_DIR / "09_bwb_lqr_model.yaml")
+    base = ModelSettings(0.0, n_inflow=2, stiffness_damping=1e-4, changes=("beam_normal",))
+    made = []
+
+    class Counting(CompiledResidual):
+        def __init__(self, model):
+            super().__init__(model)
+            self.calls = 0
+            made.append(self)
+
+        def evaluate(self, x, u, wg=None, wgd=None):
+            self.calls += 1
+            return super().evaluate(x, u, wg, wgd)
+
+    job = ("baseline", base, data, [100.0, 125.0, 150.0], 0.5, 130.0)
+    plain = gap_case_instability(job)
+    compiled = gap_case_instability(job + (Counting,))
+    assert len(made) == 2 and all(e.calls > 0 for e in made)     # one for the search, one for the trim
+    assert np.isfinite(plain.speed) and compiled.speed == pytest.approx(plain.speed, abs=1e-6)
+    assert compiled.trim_aoa_deg == pytest.approx(plain.trim_aoa_deg, abs=1e-9)
+    assert compiled.trim_elevon_deg == pytest.approx(plain.trim_elevon_deg, abs=1e-9)
+    with pytest.raises(ValueError, match="six or seven"):
+        gap_case_instability(job + (Counting, None))
