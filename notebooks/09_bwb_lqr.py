@@ -257,17 +257,15 @@ out.calibration("wing EI_flat factor", fitted_to="bwb.flutter_speed (thesis sec.
                 affects=["bwb.discrete.*", "bwb.dryden.*", "bwb.nogust.speed_120.root_moment_reduction_factor",
                          "bwb.elevator_jump.*"] + [f"bwb.claim.{name}" for name in CLAIM_NAMES],
                 note="every result of the headline below depends on the chosen stiffness factor")
+factor = cal.factor
+model = build(factor)
+# the chosen model's instability speed by the numpy reference (it sets the speeds of the scaled runs below, which
+# start from the reference's trims); the sweep's compiled search found it to round-off
+U_f, w_f = ff.instability_speed_search(model, calibration_search_speeds, xtol=calibration_xtol)
 if cal.bracketed:
-    factor = cal.factor
-    model = build(factor)
-    U_f, w_f = ff.instability_speed_search(model, calibration_search_speeds, xtol=calibration_xtol)
     out.result("bwb.flutter_speed", U_f, "m/s", status="calibrated", calibrated_by="wing EI_flat factor",
                note=f"wing EI_flat factor {factor:.3g} fitted to it (calibration sweep figure)")
 else:
-    factor = cal.factor
-    model = build(factor)
-    U_f = float(cal.speeds[list(cal.factors).index(factor)])
-    w_f = float(cal.frequencies[list(cal.factors).index(factor)])
     out.result("bwb.flutter_speed", U_f, "m/s", status="differs",
                note=(f"calibration attempted but out of reach: over factors {cal.factors.min():g}-"
                      f"{cal.factors.max():g} the instability speed stays within {np.nanmin(cal.speeds):.0f}-"
