@@ -14,6 +14,10 @@ order. Where they run:
   left to one notebook when N notebooks run at once) or, outside the runner, the machine's cores; with one
   worker (or one case) the cases run in this process, in order.
 
+A notebook with several sweeps keeps one set of processes for all of them with :class:`WorkerPool`
+(``pool = WorkerPool()``, then ``pool.map(func, cases)`` wherever ``map_cases`` would go): a spawned worker's start
+(imports, compiled kernels loaded) is paid once instead of once per sweep.
+
 The function and cases are sent with cloudpickle, so a function defined in a notebook cell works too. Files a case
 reads in a worker process are added to the notebook's read record (aselib.pipeline.freshness), so that the
 runner's freshness key covers them.
