@@ -573,7 +573,7 @@ class WingProblem:
                           p.get_val("wing.thickness_cp", units="m").copy())
 
 
-def build_problem(cfg: MDOConfig, *, driver: bool = True) -> WingProblem:
+def build_problem(cfg: MDOConfig, *, driver: bool = True, cache_fem: bool = True) -> WingProblem:
     """Three aerostructural points (cruise, manoeuvre, gust) on one wing geometry; optimiser set up if `driver`
     (SLSQP logging every evaluation in memory: no recorder file is written).
 
@@ -583,6 +583,10 @@ def build_problem(cfg: MDOConfig, *, driver: bool = True) -> WingProblem:
         The settings.
     driver : bool, optional
         Set up the optimiser and its objective and constraints. Default True.
+    cache_fem : bool, optional
+        Factorise each point's spar stiffness matrix once per design instead of once per Gauss-Seidel iteration
+        (:class:`aselib.aircraft.hale.mdo_fem.CachedFEM`: the same results bit for bit). Default True; False
+        keeps OpenAeroStruct's component as it is (the reference of the tests).
 
     Returns
     -------
@@ -689,6 +693,9 @@ def build_problem(cfg: MDOConfig, *, driver: bool = True) -> WingProblem:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         prob.setup(check=False, mode="rev")
+    if cache_fem:
+        from aselib.aircraft.hale.mdo_fem import cache_fem_factors
+        cache_fem_factors(model)
     for name in POINTS:                     # the coupled groups exist only after setup; options are read at solve
         nl = getattr(model, f"AS_{name}").coupled.nonlinear_solver
         nl.options.update({"iprint": -1, "atol": 1e-9, "rtol": 1e-12, "maxiter": 200})
