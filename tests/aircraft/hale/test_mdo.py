@@ -164,21 +164,17 @@ def test_endurance_factor_objective_drives_cl_to_its_cap_and_rewards_weight(smal
     assert res.state.wing_mass > power_opt.wing_mass
 
 
-def test_optimise_case_is_optimise_of_its_settings(small_optima):
-    c, ref = small_optima[0.4]
-    res = mdo.optimise_case((dict(num_y=7, n_twist_cp=2, n_thickness_cp=2, load_alleviation_reduction=0.4), None))
-    assert res.state.power == ref.state.power
-    np.testing.assert_array_equal(res.state.thickness, ref.state.thickness)
-
-
-def test_start_trims_restore_the_trim_and_give_the_fresh_optimum_bit_for_bit(small_optima):
+def test_start_trims_and_optimise_case_give_the_fresh_optimum_bit_for_bit(small_optima):
     """A start trimmed once under the same model (here analysed with settings that differ only in what the
-    optimiser reads) is restored, not trimmed again, and the optimisation from it is the fresh one bit for bit."""
+    optimiser reads) is restored, not trimmed again, and the optimisation from it is the fresh one bit for bit.
+    The optimisation goes through optimise_case (a sweep's case: its settings, every one of them other than the
+    data file's, and the start): that it is `optimise` of those settings is the same bit-for-bit equality."""
     c, ref = small_optima[0.0]
     trims = mdo.StartTrims()
     analysed = mdo.analyse(dataclasses.replace(c, objective="endurance_factor", free_planform=False,
                                                optimizer_tol=1e-3), trims=trims)
-    res = mdo.optimise(c, trims=trims)
+    res = mdo.optimise_case((dict(num_y=7, n_twist_cp=2, n_thickness_cp=2, load_alleviation_reduction=0.0), None),
+                            trims=trims)
     assert (trims.trims, trims.hits) == (1, 1)
     for key in ("objective", "max_violation", "power"):
         np.testing.assert_array_equal(res.history[key], ref.history[key])
