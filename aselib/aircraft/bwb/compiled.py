@@ -187,7 +187,7 @@ class CompiledResidual:
         ns = m.ns
         dtype = np.result_type(x, u, float) if wg is None and wgd is None else np.result_type(x, u, wg, wgd, float)
         dtype = np.dtype(complex) if np.issubdtype(dtype, np.complexfloating) else np.dtype(float)
-        X = np.ascontiguousarray(x, dtype=dtype)
+        X = np.require(x, dtype, ("C", "W"))
         U = _batch(u, (Bn, m.nu), dtype)
         WG = np.zeros((Bn, ns), dtype) if wg is None else _batch(wg, (Bn, ns), dtype)
         WGD = np.zeros((Bn, ns), dtype) if wgd is None else _batch(wgd, (Bn, ns), dtype)
@@ -296,11 +296,14 @@ def _step_attitude(model):
 
 
 def _batch(a, shape, dtype):
-    """`a` as a C-contiguous array of `shape` and `dtype` (broadcast only when needed: this runs every step)."""
+    """`a` as a writable C-contiguous array of `shape` and `dtype` (broadcast only when needed: this runs every
+    step). Writable as well as contiguous: numba types a read-only array (a broadcast view of one state, which
+    numpy calls contiguous) as an argument type of its own and compiles the kernel anew for it (the same machine
+    code, about half a minute each); so each dtype needs one specialisation only."""
     a = np.asarray(a, dtype=dtype)
     if a.shape != shape:
         a = np.broadcast_to(a, shape)
-    return np.ascontiguousarray(a)
+    return np.require(a, requirements=("C", "W"))
 
 
 def compile_kernels() -> float:

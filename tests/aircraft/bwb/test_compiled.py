@@ -271,7 +271,10 @@ def test_set_up_compiles_the_real_and_the_complex_flight_kernel(bwb, trim):
     res.evaluate(trim.x, trim.u)
     res.evaluate(np.repeat(trim.x[None] + 1e-3, 2, axis=0), trim.u, np.ones(bwb.ns), np.ones(bwb.ns))
     res.jacobians(trim.x, trim.u, gust=False)
+    res.evaluate(trim.x, trim.u, np.ones(bwb.ns), np.ones(bwb.ns))           # one state: broadcast (read-only) rows
     assert len(flight_residual.signatures) == before
+    # one specialisation per dtype, whatever the caller passed (a read-only array would be another, compiled anew)
+    assert sorted(str(signature[0].dtype) for signature in flight_residual.signatures) == ["complex128", "float64"]
     # and the step loop's one specialisation
     assert len(ros2_run.signatures) == 1
     t = np.arange(0.0, 0.01, 0.0025)
