@@ -274,6 +274,7 @@ def test_set_up_compiles_the_real_and_the_complex_flight_kernel(bwb, trim):
                  np.ones(bwb.ns))
     res.jacobians(trim.x, trim.u, gust=False)
     res.jacobians(trim.x, trim.u)
+    res.evaluate(trim.x, trim.u, np.ones(bwb.ns), np.ones(bwb.ns))           # one state: broadcast (read-only) rows
     assert sorted(str(signature[0].dtype) for signature in flight_residual.signatures) == ["complex128", "float64"]
     # and the step loop's one specialisation
     assert len(ros2_run.signatures) == 1
